@@ -1,0 +1,190 @@
+"""Far-field (|x| -> infinity) expansions that close the truncated domain.
+
+For |x| >> 1 the film is h = x^2 - c + p + (beta/2) cos(k x + phase), k = pi/alpha, and
+p -> 0. Expanding p' = lam (h - h*)/h^3 in u = 1/x gives one asymptotic series valid at
+both ends (p(+-inf) = 0 fixes the same antiderivative on either side):
+
+    p ~ a3 u^3 + a5 u^5 + a7 u^7 + a8 u^8 + a9 u^9
+        - lam beta [ u^6 sin(k x + phase)/k - 6 u^7 cos(k x + phase)/k^2 ],
+
+    a3 = -lam/3,   a5 = -lam (2c - h*)/5,
+    a7 = -3 lam (8c^2 - 8 c h* + beta^2)/56,   a8 = -lam^2/12,
+    a9 = -lam (16c^3 - 24 h* c^2 + 6 beta^2 c - 3 h* beta^2)/36.
+
+The non-oscillatory coefficients average the pattern over a period (the beta^2 terms);
+neglected terms are O(lam u^8 (|c| + beta)/k, lam u^10 |c|^4). The series is checked
+against a SymPy expansion in the tests.
+
+Tails of the load and friction integrals follow by integrating the series term by term:
+with G_n(x) = x^(1-n)/(1-n), int_{x_R}^inf x^-n dx + int_{-inf}^{x_L} x^-n dx
+= G_n(x_L) - G_n(x_R); odd powers cancel on a symmetric domain.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .params import Params
+
+__all__ = [
+    "pressure_tail",
+    "load_tail",
+    "friction_tail",
+    "shear_tail",
+    "pressure_drag_tail",
+    "series_tail",
+]
+
+
+def _G(x, n):
+    return x ** (1 - n) / (1 - n)
+
+
+def pressure_tail(x: float, c: float, h_star: float, params: Params):
+    """Far-field pressure p(x) and its partial derivatives (dp/dc, dp/dh*).
+
+    Returns
+    -------
+    p, dp_dc, dp_dh : float
+    """
+    lam, beta = params.lam, params.beta
+    u = 1.0 / x
+    u2 = u * u
+    u3 = u2 * u
+    u5 = u3 * u2
+    u7 = u5 * u2
+    u8 = u7 * u
+    u9 = u8 * u
+    a3 = -lam / 3.0
+    a5 = -lam * (2 * c - h_star) / 5.0
+    a7 = -3 * lam * (8 * c * c - 8 * c * h_star + beta * beta) / 56.0
+    a8 = -lam * lam / 12.0
+    a9 = -lam * (16 * c**3 - 24 * h_star * c * c + 6 * beta * beta * c - 3 * h_star * beta * beta) / 36.0
+    p = a3 * u3 + a5 * u5 + a7 * u7 + a8 * u8 + a9 * u9
+    dp_dc = (
+        -lam * 2 / 5.0 * u5
+        - 3 * lam * (16 * c - 8 * h_star) / 56.0 * u7
+        - lam * (48 * c * c - 48 * h_star * c + 6 * beta * beta) / 36.0 * u9
+    )
+    dp_dh = lam / 5.0 * u5 + 3 * lam * 8 * c / 56.0 * u7 + lam * (24 * c * c + 3 * beta * beta) / 36.0 * u9
+    if beta != 0.0:
+        k, ph = params.k, params.phase
+        arg = k * x + ph
+        p += -lam * beta * (u3 * u3 * np.sin(arg) / k - 6 * u7 * np.cos(arg) / (k * k))
+    return p, dp_dc, dp_dh
+
+
+def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params):
+    """int p dx over (-inf, x_left) and (x_right, inf), with derivatives (d/dc, d/dh*)."""
+    lam, beta = params.lam, params.beta
+    a3 = -lam / 3.0
+    a5 = -lam * (2 * c - h_star) / 5.0
+    a7 = -3 * lam * (8 * c * c - 8 * c * h_star + beta * beta) / 56.0
+    a8 = -lam * lam / 12.0
+    a9 = -lam * (16 * c**3 - 24 * h_star * c * c + 6 * beta * beta * c - 3 * h_star * beta * beta) / 36.0
+
+    def D(n):
+        return _G(x_left, n) - _G(x_right, n)
+
+    W = a3 * D(3) + a5 * D(5) + a7 * D(7) + a8 * D(8) + a9 * D(9)
+    dW_dc = (
+        -lam * 2 / 5.0 * D(5)
+        - 3 * lam * (16 * c - 8 * h_star) / 56.0 * D(7)
+        - lam * (48 * c * c - 48 * h_star * c + 6 * beta * beta) / 36.0 * D(9)
+    )
+    dW_dh = lam / 5.0 * D(5) + 3 * lam * 8 * c / 56.0 * D(7) + lam * (24 * c * c + 3 * beta * beta) / 36.0 * D(9)
+    if beta != 0.0:
+        k, ph = params.k, params.phase
+
+        def Gosc(x):  # antiderivative of -lam beta x^-6 sin(kx+ph)/k, leading order
+            return lam * beta * x**-6 * np.cos(k * x + ph) / (k * k)
+
+        W += Gosc(x_left) - Gosc(x_right)
+    return W, dW_dc, dW_dh
+
+
+def series_tail(coeffs: dict, x_left: float, x_right: float) -> float:
+    """sum_n b_n [G_n(x_left) - G_n(x_right)]: both tails of sum_n b_n x^-n."""
+    return sum(bn * (_G(x_left, n) - _G(x_right, n)) for n, bn in coeffs.items())
+
+
+def _osc4(x, params, amp):
+    """Leading antiderivative of amp x^-4 cos(k x + phase)."""
+    k, arg = params.k, params.k * x + params.phase
+    return amp * (x**-4 * np.sin(arg) / k - 4 * x**-5 * np.cos(arg) / (k * k))
+
+
+def friction_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params) -> float:
+    """Tails of the wall-form drag integrand lam/(6h) + h p'/2 = lam [2/(3h) - h*/(2h^2)].
+
+    Pattern-averaged series (checked against SymPy in the tests):
+        b2 = 2 lam/3, b4 = lam (2c/3 - h*/2), b6 = lam (2c^2/3 - c h* + beta^2/12),
+        b7 = 2 lam^2/9, b8 = lam (2c^3/3 - 3 h* c^2/2 + beta^2 c/4 - 3 h* beta^2/16),
+        b9 = lam^2 (32 c/45 - 7 h*/15),
+    plus the oscillatory part -(lam beta/3) u^4 cos(k x + phase).
+    """
+    lam, beta, H = params.lam, params.beta, h_star
+    b = {
+        2: 2 * lam / 3.0,
+        4: lam * (2 * c / 3.0 - H / 2.0),
+        6: lam * (2 * c * c / 3.0 - c * H + beta * beta / 12.0),
+        7: 2 * lam * lam / 9.0,
+        8: lam * (2 * c**3 / 3.0 - 1.5 * H * c * c + beta * beta * c / 4.0 - 3 * H * beta * beta / 16.0),
+        9: lam * lam * (32 * c / 45.0 - 7 * H / 15.0),
+    }
+    T = series_tail(b, x_left, x_right)
+    if beta != 0.0:
+        amp = -lam * beta / 3.0
+        T += _osc4(x_left, params, amp) - _osc4(x_right, params, amp)
+    return T
+
+
+def shear_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params) -> float:
+    """Tails of the cylinder shear integrand lam/(6h) - h p'/2 = lam [-1/(3h) + h*/(2h^2)]."""
+    lam, beta, H = params.lam, params.beta, h_star
+    b = {
+        2: -lam / 3.0,
+        4: lam * (H / 2.0 - c / 3.0),
+        6: lam * (H * c - beta * beta / 24.0 - c * c / 3.0),
+        7: -lam * lam / 9.0,
+        8: lam * (3 * H * beta * beta / 16.0 + 1.5 * H * c * c - beta * beta * c / 8.0 - c**3 / 3.0),
+        9: lam * lam * (2 * H / 5.0 - 16 * c / 45.0),
+    }
+    T = series_tail(b, x_left, x_right)
+    if beta != 0.0:
+        amp = lam * beta / 6.0
+        T += _osc4(x_left, params, amp) - _osc4(x_right, params, amp)
+    return T
+
+
+def pressure_drag_tail(x_left: float, x_right: float, c: float, h_star: float,
+                       params: Params) -> float:
+    """Tails of -h_top'(x) p = -(2x - (beta k/2) sin(k x + phase)) p with the p series."""
+    lam, beta = params.lam, params.beta
+    a = _pressure_coefficients(c, h_star, params)
+    b = {n - 1: -2.0 * an for n, an in a.items()}
+    # mean of (beta k/2) sin(kx+phase) times the oscillatory pressure -lam beta u^6 sin/k
+    b[6] = b.get(6, 0.0) - lam * beta * beta / 4.0
+    T = series_tail(b, x_left, x_right)
+    if beta != 0.0:
+        k, ph = params.k, params.phase
+
+        def G(x):  # antiderivative of (beta k/2) sin(kx+ph) a3 x^-3, leading order
+            return -(beta / 2.0) * a[3] * x**-3 * np.cos(k * x + ph)
+
+        T += G(x_left) - G(x_right)
+        # -2x times the oscillatory pressure -lam beta u^6 sin/k: x^-5 sin -> O(u^5/k^2)
+        amp = 2.0 * lam * beta / k
+        T += amp * (-(x_left**-5) * np.cos(k * x_left + ph) / k + x_right**-5 * np.cos(k * x_right + ph) / k)
+    return T
+
+
+def _pressure_coefficients(c, h_star, params):
+    lam, beta, H = params.lam, params.beta, h_star
+    return {
+        3: -lam / 3.0,
+        5: -lam * (2 * c - H) / 5.0,
+        7: -3 * lam * (8 * c * c - 8 * c * H + beta * beta) / 56.0,
+        8: -lam * lam / 12.0,
+        9: -lam * (16 * c**3 - 24 * H * c * c + 6 * beta * beta * c - 3 * H * beta * beta) / 36.0,
+    }

@@ -1,0 +1,126 @@
+"""Forces on the cylinder: drag (friction), its shear and pressure parts, and lift.
+
+Sign convention. The coating slides toward +x at speed v under the fixed cylinder. The
+fluid drags the cylinder toward +x; with the cylinder's outward normal pointing down into
+the film, the x-traction on it is  -p h_top' - eta du/dz|_top, and in rescaled variables the
+rescaled drag is
+
+    D = int [ lam/(6h) - h p'/2 - h_top' p ] dx            (cylinder form)
+      = int [ lam/(6h) + h p'/2 ] dx                        (wall form)
+      = lam int [ 2/(3h) - h*/(2h^2) ] dx,
+
+the two forms being equal by the film's momentum balance (they differ by the total
+derivative (p h + p^2/2)', which vanishes between the far fields). The paper's printed
+integral (eq. 9b) is -D: it takes the traction with the normal pointing out of the film,
+so it is negative for lam > 0. softlube reports the positive coefficient
+
+    mu * 2R/ell = D / (4/3) = (3/4) D.
+
+The wall form has no cancellation between a large pattern slope and the pressure, so it
+is the one used for ``mu``; the cylinder-form parts are kept for their physical split
+(shear on the cylinder, horizontal projection of the pressure on its patterned surface).
+Lift is int p dx (= 4/3 at fixed load).
+
+All integrals use Simpson's rule on each interval with the Hermite midpoint values
+(4th order, like the discretisation) plus the far-field tails of
+:mod:`numerics.far_field`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
+from .geometry import surface_slope
+from .hermite_simpson import Mesh, interval_values, unpack
+from .params import Params
+
+__all__ = ["Forces", "forces", "cumulative_drag", "cumulative_lift"]
+
+
+@dataclass(frozen=True)
+class Forces:
+    """Rescaled forces: drag (wall form), its cylinder-form parts, lift, and mu = 3 drag/4."""
+
+    drag: float
+    drag_shear: float
+    drag_pressure: float
+    lift: float
+    mu: float
+
+
+def _integrands(mesh: Mesh, z: np.ndarray, params: Params):
+    """Node and midpoint values of the wall, shear and pressure-drag integrands and p."""
+    lam = params.lam
+    p, c, H, _ = unpack(z)
+    v = interval_values(mesh, p, c, H, lam)
+    Hl = H[:-1]
+
+    def wall(h):
+        return lam * (2.0 / (3.0 * h) - Hl / (2.0 * h * h))
+
+    def shear(h):
+        return lam * (-1.0 / (3.0 * h) + Hl / (2.0 * h * h))
+
+    sL, sR = surface_slope(mesh.x[:-1], params), surface_slope(mesh.x[1:], params)
+    sM = surface_slope(mesh.xm, params)
+    out = {
+        "wall": (wall(v["hL"]), wall(v["hm"]), wall(v["hR"])),
+        "shear": (shear(v["hL"]), shear(v["hm"]), shear(v["hR"])),
+        "pressure": (-sL * p[:-1], -sM * v["pm"], -sR * p[1:]),
+        "p": (p[:-1], v["pm"], p[1:]),
+    }
+    return out
+
+
+def _simpson(mesh, triple):
+    L, M, R = triple
+    return mesh.d * (L + 4.0 * M + R) / 6.0
+
+
+def forces(mesh: Mesh, z: np.ndarray, params: Params) -> Forces:
+    """Integrate the forces of a discrete solution (truncated domain + far-field tails)."""
+    p, c, H, _ = unpack(z)
+    xl, xr = mesh.x[0], mesh.x[-1]
+    cc, hh = c[0], H[0]
+    ig = _integrands(mesh, z, params)
+    drag = _simpson(mesh, ig["wall"]).sum() + friction_tail(xl, xr, cc, hh, params)
+    shear = _simpson(mesh, ig["shear"]).sum() + shear_tail(xl, xr, cc, hh, params)
+    pres = _simpson(mesh, ig["pressure"]).sum() + pressure_drag_tail(xl, xr, cc, hh, params)
+    lift = _simpson(mesh, ig["p"]).sum() + load_tail(xl, xr, cc, hh, params)[0]
+    return Forces(drag=float(drag), drag_shear=float(shear), drag_pressure=float(pres),
+                  lift=float(lift), mu=0.75 * float(drag))
+
+
+def _cumulative(mesh, triple, left_tail):
+    inc = _simpson(mesh, triple)
+    return left_tail + np.concatenate([[0.0], np.cumsum(inc)])
+
+
+def cumulative_drag(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
+    """D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds at the nodes (cylinder form).
+
+    The local integrand is the traction on the cylinder, so this is the physical
+    accumulation of drag along the contact; D(+inf) = drag.
+    """
+    p, c, H, _ = unpack(z)
+    xl = mesh.x[0]
+    cc, hh = c[0], H[0]
+    ig = _integrands(mesh, z, params)
+    far = -1e300  # right end pushed to infinity: only the left tail contributes
+    left = shear_tail(xl, -far, cc, hh, params) + pressure_drag_tail(xl, -far, cc, hh, params)
+    return _cumulative(mesh, ig["shear"], 0.0) + _cumulative(mesh, ig["pressure"], left)
+
+
+def cumulative_lift(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
+    """L(x) = int_{-inf}^x p ds at the nodes; L(+inf) = 4/3 at fixed load."""
+    p, c, H, _ = unpack(z)
+    xl = mesh.x[0]
+    left = load_tail(xl, 1e300, c[0], H[0], params)[0]
+    return _cumulative(mesh, ig_p(mesh, z, params), left)
+
+
+def ig_p(mesh, z, params):
+    return _integrands(mesh, z, params)["p"]

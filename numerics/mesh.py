@@ -1,0 +1,133 @@
+"""Solution-adapted meshes by equidistribution.
+
+Hermite-Simpson's local error on an interval of width d is ~ d^5 |F''''|/2880 (F = p').
+Equidistributing it gives the spacing
+
+    d(x) = min( kappa / |F''''(x)|^(1/5),  2 alpha / n_pattern,  d_far(x) ),
+
+where kappa sets the accuracy (tuned by the solver from Richardson estimates), the second
+term keeps at least ``n_pattern`` nodes per pattern period everywhere (so the pattern is
+never aliased) and d_far = 0.15 max(|x|, 1) bounds the far-field grading. F'''' is
+estimated by 4th divided differences of F on the nodes and Hermite midpoints of the
+current solution. In thin films (h ~ lam^(1/2) on the crests) F varies on the scale h/|h'|
+and the estimate puts the nodes there: N grows like the number of films times a
+lam-independent count per film edge rather than like 1/lam^(1/2) over the whole domain.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .hermite_simpson import Mesh, interval_values, make_mesh, unpack
+from .params import Params
+
+__all__ = ["fourth_derivative", "adapted_nodes", "uniform_nodes", "interpolate_solution"]
+
+
+def _merged(mesh: Mesh, z: np.ndarray, params: Params):
+    """Nodes and midpoints interleaved, with F (= p') and p there. Shapes (2n+1,)."""
+    p, c, H, _ = unpack(z)
+    v = interval_values(mesh, p, c, H, params.lam)
+    n = mesh.d.size
+    y = np.empty(2 * n + 1)
+    F = np.empty(2 * n + 1)
+    P = np.empty(2 * n + 1)
+    y[0::2] = mesh.x
+    y[1::2] = mesh.xm
+    F[0:-1:2] = v["FL"]
+    F[-1] = v["FR"][-1]
+    F[1::2] = v["Fm"]
+    P[0::2] = p
+    P[1::2] = v["pm"]
+    return y, F, P
+
+
+def fourth_derivative(y: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """|f''''| at the points y from 4th divided differences (24 f[y_j..y_j+4]), shape y."""
+    dd = f.copy()
+    for k in range(1, 5):
+        dd = (dd[1:] - dd[:-1]) / (y[k:] - y[:-k])
+    d4 = 24.0 * np.abs(dd)
+    out = np.empty_like(y)
+    out[2:-2] = d4
+    out[:2] = d4[0]
+    out[-2:] = d4[-1]
+    return out
+
+
+def _limit_ratio(rho: np.ndarray, y: np.ndarray, growth: float = 0.3) -> np.ndarray:
+    """Smooth the density so that rho(y) >= rho(y') exp(-growth |int_y^y' rho|): i.e. the
+    spacing changes by at most a factor e^growth per cell (two sweeps, vectorised via
+    cumulative maxima in the stretched coordinate)."""
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(y))])
+    logr = np.log(rho)
+    # forward: log rho_i >= max_j<i (log rho_j - growth (s_i - s_j))
+    fwd = np.maximum.accumulate(logr + growth * s) - growth * s
+    bwd = (np.maximum.accumulate((logr - growth * s)[::-1]) + growth * s[::-1])[::-1]
+    return np.exp(np.maximum(fwd, bwd))
+
+
+def uniform_nodes(X: float, spacing) -> np.ndarray:
+    """Nodes on [-X, X] equidistributing 1/spacing(y) given on a fine provisional grid."""
+    y = np.linspace(-X, X, 20001)
+    return _equidistribute(y, 1.0 / spacing(y))
+
+
+def _equidistribute(y: np.ndarray, rho: np.ndarray) -> np.ndarray:
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(y))])
+    n = max(int(np.ceil(s[-1])), 8)
+    n += n % 2  # even number of intervals: the coarse Richardson mesh takes every other node
+    x = np.interp(np.linspace(0.0, s[-1], n + 1), s, y)
+    x[0], x[-1] = y[0], y[-1]
+    return x
+
+
+def pattern_spacing(params: Params, n_pattern: int) -> float:
+    return np.inf if params.beta == 0.0 else 2.0 * params.alpha / n_pattern
+
+
+def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: float,
+                  n_pattern: int = 12, max_nodes: int = 400_000) -> np.ndarray:
+    """New nodes on [-X, X] equidistributing the HS error indicator of the solution z."""
+    y, F, _ = _merged(mesh, z, params)
+    d4 = fourth_derivative(y, F)
+    with np.errstate(divide="ignore"):
+        d_err = kappa / np.maximum(d4, 1e-300) ** 0.2
+    d_far = 0.15 * np.maximum(np.abs(y), 1.0)
+    d = np.minimum(np.minimum(d_err, d_far), pattern_spacing(params, n_pattern))
+    rho = _limit_ratio(1.0 / d, y)
+    if X > y[-1] or -X < y[0]:  # extend with the far-field spacing
+        yl = np.linspace(-X, y[0], 50, endpoint=False) if -X < y[0] else np.empty(0)
+        yr = np.linspace(y[-1], X, 51)[1:] if X > y[-1] else np.empty(0)
+        ye = np.concatenate([yl, y, yr])
+        re = np.concatenate([1.0 / np.minimum(0.15 * np.abs(yl), pattern_spacing(params, n_pattern)),
+                             rho,
+                             1.0 / np.minimum(0.15 * np.abs(yr), pattern_spacing(params, n_pattern))])
+        y, rho = ye, re
+    keep = (y >= -X) & (y <= X)
+    y, rho = y[keep], rho[keep]
+    if y[0] > -X:
+        y, rho = np.concatenate([[-X], y]), np.concatenate([[rho[0]], rho])
+    if y[-1] < X:
+        y, rho = np.concatenate([y, [X]]), np.concatenate([rho, [rho[-1]]])
+    # pattern floor must hold on the new grid even where y is coarser than the pattern
+    total = np.sum(0.5 * (rho[1:] + rho[:-1]) * np.diff(y))
+    if total > max_nodes:
+        raise MemoryError(f"adapted mesh would need {int(total)} nodes (> {max_nodes})")
+    return _equidistribute(y, rho)
+
+
+def interpolate_solution(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.ndarray) -> np.ndarray:
+    """Initial guess on nodes x_new from solution z on mesh (p linear through nodes and
+    Hermite midpoints; c, h* carried; cumulative load recomputed)."""
+    from .hermite_simpson import pack
+
+    y, _, P = _merged(mesh, z, params)
+    p_new = np.interp(x_new, y, P)
+    _, c, H, _ = unpack(z)
+    lam_cum = np.concatenate([[0.0], np.cumsum(0.5 * (p_new[1:] + p_new[:-1]) * np.diff(x_new))])
+    return pack(p_new, c[0], H[0], lam_cum)
+
+
+def mesh_from_nodes(x: np.ndarray, params: Params) -> Mesh:
+    return make_mesh(x, params)

@@ -1,0 +1,90 @@
+"""The result of a solve: a frozen record with the fields, scalars and diagnostics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .params import Params
+
+__all__ = ["Solution"]
+
+
+@dataclass(frozen=True)
+class Solution:
+    """A converged solution of the fixed-load problem.
+
+    Attributes
+    ----------
+    params : Params
+    model : str
+        "full" (Reynolds + Winkler + load balance) for :func:`numerics.solve`.
+    method : str
+        "newton" (adaptive Hermite-Simpson + Newton) or "bvp" (scipy solve_bvp).
+    x, p, h : ndarray, shape (n,)
+        Nodes of the truncated domain [-X, X], pressure and film thickness there.
+    c, h_star : float
+        Penetration depth and the film height where p' = 0 (flux h^3 p' - lam h = -lam h*).
+    mu : float
+        Friction coefficient, rescaled: mu 2R/ell = (3/4) * drag (positive for lam > 0).
+    drag, drag_shear, drag_pressure : float
+        Rescaled drag int [lam/(6h) + h p'/2] dx, and its cylinder-form parts: shear
+        int [lam/(6h) - h p'/2] dx and pressure projection -int h_top' p dx.
+    load : float
+        int p dx (4/3 at fixed load), including the far-field tails.
+    error_estimate : float
+        Estimated largest relative error over (c, h*, mu): Richardson between the mesh and
+        its every-other-node coarsening, |Q_n - Q_n/2|/15. c is measured relative to
+        max(|c|, h*) (c passes through 0 as lam grows).
+    nodes, iterations : int
+        Nodes of the returned mesh; Newton iterations summed over the whole solve
+        (continuation and refinement included).
+    converged : bool
+    wall_s : float
+        Wall time of the whole solve (continuation included).
+    """
+
+    params: Params
+    model: str
+    method: str
+    x: np.ndarray = field(repr=False)
+    p: np.ndarray = field(repr=False)
+    h: np.ndarray = field(repr=False)
+    c: float
+    h_star: float
+    mu: float
+    drag: float
+    drag_shear: float
+    drag_pressure: float
+    load: float
+    error_estimate: float
+    nodes: int
+    iterations: int
+    converged: bool
+    wall_s: float
+    cumulative_drag_values: np.ndarray = field(repr=False, default=None)
+    cumulative_lift_values: np.ndarray = field(repr=False, default=None)
+
+    def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray]:
+        """(x, D(x)) with D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds, the drag
+        accumulated on the cylinder; D(+inf) = drag."""
+        return self.x, self.cumulative_drag_values
+
+    def cumulative_lift(self) -> tuple[np.ndarray, np.ndarray]:
+        """(x, L(x)) with L(x) = int_{-inf}^x p ds; L(+inf) = load = 4/3."""
+        return self.x, self.cumulative_lift_values
+
+    def to_dict(self) -> dict:
+        """JSON-serialisable scalars (parameters, model, method, results, diagnostics)."""
+        from . import __version__
+
+        d = self.params.to_dict()
+        d.update(
+            model=self.model, method=self.method, c=self.c, h_star=self.h_star, mu=self.mu,
+            drag=self.drag, drag_shear=self.drag_shear, drag_pressure=self.drag_pressure,
+            load=self.load, error_estimate=self.error_estimate, nodes=self.nodes,
+            iterations=self.iterations, converged=self.converged, wall_s=self.wall_s,
+            version=__version__,
+        )
+        return {k: (float(v) if isinstance(v, (np.floating,)) else v) for k, v in d.items()}
