@@ -169,8 +169,10 @@ def pressure_drag_tail(x_left: float, x_right: float, c: float, h_star: float,
     if beta != 0.0:
         k, ph = params.k, params.phase
 
-        def G(x):  # antiderivative of (beta k/2) sin(kx+ph) a3 x^-3, leading order
-            return -(beta / 2.0) * a[3] * x**-3 * np.cos(k * x + ph)
+        def G(x):  # antiderivative of (beta k/2) sin(kx+ph) (a3 x^-3 + a5 x^-5), two terms each
+            arg = k * x + ph
+            return -(beta / 2.0) * sum(a[j] * (x**-j * np.cos(arg) + j * x ** (-j - 1) * np.sin(arg) / k)
+                                       for j in (3, 5))
 
         T += G(x_left) - G(x_right)
         # -2x times the oscillatory pressure -lam beta u^6 sin/k: x^-5 sin -> O(u^5/k^2)

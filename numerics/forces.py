@@ -21,9 +21,9 @@ is the one used for ``mu``; the cylinder-form parts are kept for their physical 
 (shear on the cylinder, horizontal projection of the pressure on its patterned surface).
 Lift is int p dx (= 4/3 at fixed load).
 
-All integrals use Simpson's rule on each interval with the Hermite midpoint values
-(4th order, like the discretisation) plus the far-field tails of
-:mod:`numerics.far_field`.
+The drag integrals use Simpson's rule on each interval with the Hermite midpoint values
+(4th order, like the discretisation); the lift is the exact integral of the Hermite cubic
+interpolant of p; all add the far-field tails of :mod:`numerics.far_field`.
 """
 
 from __future__ import annotations
@@ -71,6 +71,7 @@ def _integrands(mesh: Mesh, z: np.ndarray, params: Params):
         "shear": (shear(v["hL"]), shear(v["hm"]), shear(v["hR"])),
         "pressure": (-sL * p[:-1], -sM * v["pm"], -sR * p[1:]),
         "p": (p[:-1], v["pm"], p[1:]),
+        "hermite_load": mesh.d * 0.5 * (p[:-1] + p[1:]) + mesh.d**2 * (v["FL"] - v["FR"]) / 12.0,
     }
     return out
 
@@ -89,7 +90,9 @@ def forces(mesh: Mesh, z: np.ndarray, params: Params) -> Forces:
     drag = _simpson(mesh, ig["wall"]).sum() + friction_tail(xl, xr, cc, hh, params)
     shear = _simpson(mesh, ig["shear"]).sum() + shear_tail(xl, xr, cc, hh, params)
     pres = _simpson(mesh, ig["pressure"]).sum() + pressure_drag_tail(xl, xr, cc, hh, params)
-    lift = _simpson(mesh, ig["p"]).sum() + load_tail(xl, xr, cc, hh, params)[0]
+    # lift: exact integral of the Hermite cubic interpolant of p (the discrete conserved
+    # quantity the load constraint fixes), plus the far-field tails
+    lift = ig["hermite_load"].sum() + load_tail(xl, xr, cc, hh, params)[0]
     return Forces(drag=float(drag), drag_shear=float(shear), drag_pressure=float(pres),
                   lift=float(lift), mu=0.75 * float(drag))
 
@@ -119,8 +122,5 @@ def cumulative_lift(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
     p, c, H, _ = unpack(z)
     xl = mesh.x[0]
     left = load_tail(xl, 1e300, c[0], H[0], params)[0]
-    return _cumulative(mesh, ig_p(mesh, z, params), left)
-
-
-def ig_p(mesh, z, params):
-    return _integrands(mesh, z, params)["p"]
+    inc = _integrands(mesh, z, params)["hermite_load"]
+    return left + np.concatenate([[0.0], np.cumsum(inc)])

@@ -1,0 +1,162 @@
+"""The table of every derived constant (what `softlube constants --json` prints).
+
+Each entry: {'exact': str(sympy expr) or None, 'value': float, 'description': str,
+'accuracy': float or None}. 'accuracy' is None for exact constants; for numeric ones it is an
+estimate of the absolute error.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import json
+import os
+from pathlib import Path
+
+import sympy as sp
+
+
+def _entry(expr, description, accuracy=None, value=None):
+    if expr is None:
+        return {"exact": None, "value": float(value), "description": description,
+                "accuracy": accuracy}
+    return {
+        "exact": str(expr),
+        "value": float(sp.N(expr, 30)) if value is None else float(value),
+        "description": description,
+        "accuracy": accuracy,
+    }
+
+
+@functools.cache
+def _base_table() -> dict:
+    from . import dry_scaling, finite_ahat, large_lambda, small_deformation, small_lambda, two_scale
+
+    D = small_deformation.drag_coefficients()
+    L = small_deformation.lift_coefficients()
+    t = {}
+    t["Hstar0"] = _entry(small_deformation.flux_height(0),
+                         "smooth rigid flux height H*_0 (fixed-gap)")
+    t["D0"] = _entry(D[0], "smooth drag coefficient, D = int[1/H + H P'/2] dX at Lambda -> 0")
+    t["L0"] = _entry(L[0], "smooth lift coefficient, int P_1 dX (L = Lambda L0 + ...)")
+    t["Dlam2"] = _entry(D[2], "Lambda^2 coefficient of the smooth drag coefficient; "
+                              "Lambda = lam/(6|c|^{5/2}) (fixed-load variables)")
+    t["Llam2"] = _entry(L[2], "Lambda^2 coefficient of the smooth lift coefficient, int P_3 dX")
+    t["Hstar_lam2"] = _entry(small_deformation.flux_height(2),
+                             "Lambda^2 term of the smooth flux height")
+    for key, which, p, desc in (
+        ("D2", "D", 2, "eps^2 drag coefficient, ahat -> 0 (eps = beta/(2|c|)); paper fit 3pi/2"),
+        ("L2", "L", 2, "eps^2 lift coefficient, ahat -> 0; paper fit 3pi/2"),
+        ("D4", "D", 4, "eps^4 drag coefficient, ahat -> 0"),
+        ("L4", "L", 4, "eps^4 lift coefficient, ahat -> 0"),
+        ("Hstar_eps2", "Hstar", 2, "eps^2 term of the flux height, ahat -> 0"),
+    ):
+        t[key] = _entry(two_scale.coefficient(which, p), desc)
+    t["L2_ahat2_coefficient"] = _entry(
+        finite_ahat.lift_eps2_ahat_series_coefficient(2),
+        "c2 in L2(ahat) = L2 + c2 ahat^2 + c4 ahat^4 + ... (+ exponentially small)")
+    t["L2_ahat4_coefficient"] = _entry(
+        finite_ahat.lift_eps2_ahat_series_coefficient(4), "c4 in the same expansion")
+    t["D1_decay_rate"] = _entry(sp.pi, "D1, L1 ~ poly(k) exp(-k), k = pi/ahat: rate pi in 1/ahat")
+    for key, v in large_lambda.laws().items():
+        desc = {
+            "c_large_lam_prefactor": "|c| ~ K lam^(4/7), K = (L0/48)^(2/7)",
+            "c_large_lam_exponent": "exponent of lam in |c|",
+            "mu_large_lam_prefactor": "mu 2R/ell ~ K lam^(5/7), K = (D0/8)(48/L0)^(1/7)",
+            "mu_large_lam_exponent": "exponent of lam in mu 2R/ell",
+            "c_large_lam_beta2_relative": "|c| = |c|_0 (1 + k beta^2/|c|_0^2): k = L2/(14 L0)",
+            "mu_large_lam_beta2_relative": (
+                "mu = mu_0 (1 + k beta^2/|c|_0^2): k = D2/(4D0) - L2/(28L0)"),
+            "mu_large_lam_beta2_prefactor": "(mu - mu0) 2R/ell ~ K beta^2 lam^(-3/7)",
+            "mu_large_lam_beta2_exponent": "exponent of lam in (mu - mu0)",
+            "Lambda0_prefactor": "Lambda = K lam^(-3/7) on the smooth large-lam branch",
+            "c_large_lam_Lambda2_relative": "|c| = |c|_0 (1 + k Lambda0^2): k = (2/7) Llam2/L0",
+            "mu_large_lam_Lambda2_relative": (
+                "mu = mu_0 (1 + k Lambda0^2): k = Dlam2/D0 - Llam2/(7L0)"),
+        }[key]
+        t[key] = _entry(v, desc)
+    for key, v in dry_scaling.laws().items():
+        desc = {
+            "dry_C_prefactor": "dry, beta >> 1, alpha -> 0: c + beta/2 = K beta^(1/4)",
+            "dry_C_exponent": "exponent of beta in c + beta/2",
+            "dry_C_correction": "next term: c + beta/2 = K beta^(1/4) + K1 beta^(-1/2)",
+            "dry_n_prefactor": "number of patches n = K alpha^-1 beta^(1/8)",
+            "dry_width_prefactor": "mean full patch width l_f = K alpha beta^(-3/8)",
+            "dry_total_width_prefactor": "total contact width n l_f = K beta^(-1/4)",
+        }[key]
+        t[key] = _entry(v, desc)
+    t["small_lam_hstar_prefactor"] = _entry(small_lambda.hstar_prefactor(),
+                                            "smooth, lam -> 0: h* ~ K lam^(1/2) (leading order)")
+    t["small_lam_mu_prefactor"] = _entry(
+        small_lambda.mu_prefactor(), "smooth, lam -> 0: mu 2R/ell ~ K lam^(1/2) (leading order)")
+    return t
+
+
+def _cache_dir() -> Path | None:
+    """On-disk cache directory ($SOFTLUBE_CACHE_DIR, else ~/.cache/softlube); '' disables."""
+    env = os.environ.get("SOFTLUBE_CACHE_DIR")
+    if env == "":
+        return None
+    return Path(env) if env else Path.home() / ".cache" / "softlube"
+
+
+def _source_hash() -> str:
+    h = hashlib.sha256()
+    for f in sorted(Path(__file__).parent.glob("*.py")):
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def constants_table(ahat: float | None = None) -> dict[str, dict]:
+    """Every derived constant; with ahat, also D1, L1, D2_ahat, L2_ahat at that ahat.
+
+    Finite-ahat entries: 'exact' is the closed form in the symbol ahat (phase-0 cosine pattern),
+    'value' its value at the given ahat; L2_ahat is numeric ('exact' None), its 'accuracy' is
+    the change under grid refinement (or the series remainder). Results are cached on disk (keyed by the source of this
+    package and ahat), written atomically; the first call derives everything (a few seconds).
+    """
+    if ahat is not None:
+        ahat = float(ahat)
+        if not ahat > 0:
+            raise ValueError(f"ahat must be positive, got {ahat}")
+    cdir = _cache_dir()
+    path = None
+    if cdir is not None:
+        path = cdir / f"constants-{_source_hash()}-{'none' if ahat is None else repr(ahat)}.json"
+        try:
+            return json.loads(path.read_text())
+        except (OSError, ValueError):
+            pass
+    table = _compute_table(ahat)
+    if path is not None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".tmp{os.getpid()}")
+            tmp.write_text(json.dumps(table))
+            os.replace(tmp, path)
+        except OSError:
+            pass
+    return table
+
+
+def _compute_table(ahat: float | None) -> dict[str, dict]:
+    table = {k: dict(v) for k, v in _base_table().items()}
+    if ahat is None:
+        return table
+    from . import finite_ahat as fa
+
+    def closed(expr):
+        return sp.simplify(expr.subs(fa.k, sp.pi / fa.ahat))
+
+    L2v, L2err = fa.lift_eps2(ahat)
+    table["D1"] = _entry(closed(fa.drag_eps1_exact()), f"O(eps) drag coefficient at ahat={ahat}",
+                         value=fa.drag_eps1(ahat))
+    table["L1"] = _entry(closed(fa.lift_eps1_exact()), f"O(eps) lift coefficient at ahat={ahat}",
+                         value=fa.lift_eps1(ahat))
+    table["D2_ahat"] = _entry(closed(fa.drag_eps2_exact()),
+                              f"eps^2 drag coefficient at ahat={ahat}",
+                              value=fa.drag_eps2(ahat))
+    table["L2_ahat"] = _entry(None, f"eps^2 lift coefficient at ahat={ahat} (quadrature, or the "
+                                    "ahat^2 series below ahat = 0.04)", accuracy=L2err, value=L2v)
+    return table

@@ -1,0 +1,175 @@
+"""Second, independent method: scipy.integrate.solve_bvp (4th-order collocation with its
+own residual-controlled mesh refinement) on the same truncated problem,
+
+    y = (p, Lam),   p' = lam (h - h*)/h^3,   Lam' = p,   unknown parameters (c, h*),
+    p(x_0) = T(x_0),  Lam(x_0) = 0,  p(x_n) = T(x_n),  Lam(x_n) + W_tail = 4/3,
+
+with the far-field closure T, W_tail of :mod:`numerics.far_field`. Its initial guess is
+the Newton solution at a loose tolerance (1e-4) subsampled to a coarse mesh: solve_bvp
+then converges to its own discrete solution, so agreement with the Newton method at
+tight tolerance checks the discretisation, the Jacobian-free corrector and the mesh
+control, not the guess. The error estimate compares the solutions at tol and tol/10.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from scipy.integrate import solve_bvp
+from scipy.interpolate import CubicSpline
+
+from .errors import ConvergenceError
+from .far_field import friction_tail, load_tail, pressure_drag_tail, pressure_tail, shear_tail
+from .geometry import surface, surface_slope
+from .params import Params
+from .solution import Solution
+
+__all__ = ["solve_bvp_method"]
+
+
+def _system(params: Params, pg, dpg, Lg):
+    """y = (p - pg(x), Lam - Lg(x)) with Lg' = pg: only the (small) departures from a
+    reference are states, so collocation residuals are not swamped by rounding in
+    differences of O(1) values on tiny intervals."""
+    lam = params.lam
+
+    def fun(x, y, k):
+        c, H = k
+        h = y[0] + pg(x) + surface(x, params) - c
+        return np.vstack([lam * (h - H) / h**3 - dpg(x), y[0]])
+
+    def fun_jac(x, y, k):
+        c, H = k
+        h = y[0] + pg(x) + surface(x, params) - c
+        Fh = lam * (3 * H - 2 * h) / h**4
+        n = x.size
+        dfdy = np.zeros((2, 2, n))
+        dfdy[0, 0] = Fh
+        dfdy[1, 0] = 1.0
+        dfdk = np.zeros((2, 2, n))
+        dfdk[0, 0] = -Fh
+        dfdk[0, 1] = -lam / h**3
+        return dfdy, dfdk
+
+    def bc(ya, yb, k):
+        c, H = k
+        Ta = pressure_tail(xa, c, H, params)[0]
+        Tb = pressure_tail(xb, c, H, params)[0]
+        W = load_tail(xa, xb, c, H, params)[0]
+        return np.array([ya[0] + pg(xa) - Ta, ya[1] + Lg(xa), yb[0] + pg(xb) - Tb,
+                         yb[1] + Lg(xb) + W - 4.0 / 3.0])
+
+    def bc_jac(ya, yb, k):
+        c, H = k
+        _, Tac, Tah = pressure_tail(xa, c, H, params)
+        _, Tbc, Tbh = pressure_tail(xb, c, H, params)
+        _, Wc, Wh = load_tail(xa, xb, c, H, params)
+        dya = np.array([[1.0, 0], [0, 1.0], [0, 0], [0, 0]])
+        dyb = np.array([[0, 0], [0, 0], [1.0, 0], [0, 1.0]])
+        dk = np.array([[-Tac, -Tah], [0, 0], [-Tbc, -Tbh], [Wc, Wh]])
+        return dya, dyb, dk
+
+    xa = xb = None
+
+    def set_domain(a, b):
+        nonlocal xa, xb
+        xa, xb = a, b
+
+    return fun, fun_jac, bc, bc_jac, set_domain
+
+
+def _forces(sol, c, H, params: Params, pg):
+    """Simpson on solve_bvp's mesh with midpoint values from its C1 interpolant."""
+    x = sol.x
+    sol_p = sol.sol
+    xm = 0.5 * (x[:-1] + x[1:])
+    d = np.diff(x)
+    lam = params.lam
+
+    def tri(f):
+        return d * (f(x[:-1]) + 4 * f(xm) + f(x[1:])) / 6.0
+
+    def pfun(t):
+        return sol_p(t)[0] + pg(t)
+
+    def hfun(t):
+        return pfun(t) + surface(t, params) - c
+
+    wall = tri(lambda t: lam * (2 / (3 * hfun(t)) - H / (2 * hfun(t) ** 2))).sum()
+    shear = tri(lambda t: lam * (-1 / (3 * hfun(t)) + H / (2 * hfun(t) ** 2))).sum()
+    pres = tri(lambda t: -surface_slope(t, params) * pfun(t)).sum()
+    lift = tri(pfun).sum()
+    a, b = x[0], x[-1]
+    wall += friction_tail(a, b, c, H, params)
+    shear += shear_tail(a, b, c, H, params)
+    pres += pressure_drag_tail(a, b, c, H, params)
+    lift += load_tail(a, b, c, H, params)[0]
+    return wall, shear, pres, lift
+
+
+def _scalars(res, params, pg):
+    c, H = res.p
+    wall, shear, pres, lift = _forces(res, c, H, params, pg)
+    return c, H, 0.75 * wall, wall, shear, pres, lift
+
+
+def _run(params, refs, x, y, k, tol, max_nodes):
+    fun, fun_jac, bc, bc_jac, set_domain = _system(params, *refs)
+    set_domain(x[0], x[-1])
+    with np.errstate(all="ignore"):
+        res = solve_bvp(fun, bc, x, y, p=k, fun_jac=fun_jac, bc_jac=bc_jac, tol=tol,
+                        max_nodes=max_nodes, bc_tol=tol)
+    if res.status != 0:
+        raise ConvergenceError(f"solve_bvp failed: {res.message}",
+                               residual=float(np.max(res.rms_residuals)) if res.rms_residuals is not None else np.nan,
+                               iterations=int(res.niter), params=params.to_dict(), stage="solve_bvp")
+    return res
+
+
+def solve_bvp_method(params: Params, tol: float = 1e-8, *, max_nodes: int = 300_000) -> Solution:
+    """Solve with scipy's solve_bvp (see module docstring)."""
+    from .full_solver import solve_newton
+
+    t0 = time.perf_counter()
+    guess = solve_newton(params, tol=1e-4)
+    step = max(1, guess.x.size // 400)
+    x = guess.x[::step]
+    if x[-1] != guess.x[-1]:
+        x = np.append(x, guess.x[-1])
+    spline = CubicSpline(x, np.interp(x, guess.x, guess.p))
+    refs = (spline, spline.derivative(), spline.antiderivative())
+    y = np.zeros((2, x.size))
+    k = np.array([guess.c, guess.h_star])
+    # solve_bvp's tol bounds the relative collocation residual, not the error in the
+    # scalars: tighten it by 10x per round until successive rounds agree to tol.
+    bvp_tol = tol
+    res_prev = _run(params, refs, x, y, k, bvp_tol, max_nodes)
+    q_prev = _scalars(res_prev, params, refs[0])
+    iters = int(res_prev.niter)
+    for _ in range(4):
+        bvp_tol /= 10.0
+        res2 = _run(params, refs, res_prev.x, res_prev.y, res_prev.p, bvp_tol, max_nodes)
+        iters += int(res2.niter)
+        q2 = _scalars(res2, params, refs[0])
+        c2, H2, mu2 = q2[:3]
+        c1, H1, mu1 = q_prev[:3]
+        err = max(abs(c2 - c1) / max(abs(c2), abs(H2)), abs(H2 - H1) / abs(H2),
+                  abs(mu2 - mu1) / abs(mu2))
+        if err <= tol:
+            break
+        res_prev, q_prev = res2, q2
+    else:
+        raise ConvergenceError(f"solve_bvp did not reach tol={tol:g} (estimate {err:.2e})",
+                               residual=err, iterations=iters, params=params.to_dict(),
+                               stage="solve_bvp refinement")
+    c2, H2, mu2, wall, shear, pres, lift = q2
+    xs = res2.x
+    ps = res2.y[0] + refs[0](xs)
+    return Solution(
+        params=params, model="full", method="bvp", x=xs, p=ps, h=ps + surface(xs, params) - c2,
+        c=float(c2), h_star=float(H2), mu=float(mu2), drag=float(wall), drag_shear=float(shear),
+        drag_pressure=float(pres), load=float(lift), error_estimate=float(err),
+        nodes=int(xs.size), iterations=iters, converged=True,
+        wall_s=time.perf_counter() - t0,
+    )

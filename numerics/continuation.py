@@ -1,0 +1,242 @@
+"""Continuation of the discrete solution branch in log(lam) or beta.
+
+Two steppers share one context (Newton iteration count, mesh accuracy kappa, domain size):
+
+* natural-parameter continuation: step s (s = log lam or beta), predict with the tangent
+  dz/ds = -J^-1 dr/ds, correct by Newton at fixed s, remesh; adaptive steps.
+* pseudo-arclength continuation (Keller), used when the natural one stalls: the unknowns
+  are (z, s) with the extra equation  <t_z, z - z_pred>_w + t_s (s - s_pred) = 0, solved by
+  block elimination with two banded solves per Newton step (J a = -r, J b = -dr/ds).
+  It passes turning points (folds) in s; if the branch turns back and never reaches the
+  target, a ConvergenceError reports the fold.
+
+The weighted inner product uses the RMS of p (scaled by max|p|), c (scaled by max(1,|c|)),
+h* (scaled by h*) and s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy.linalg import solve_banded
+
+from . import mesh as meshing
+from .errors import ConvergenceError
+from .hermite_simpson import BANDS, make_mesh, min_film, residual_and_jacobian, unpack
+from .newton import newton
+from .params import Params
+
+__all__ = ["Context", "solve_on", "remesh", "natural_continuation", "arclength_continuation",
+           "half_width"]
+
+
+@dataclass
+class Context:
+    """Mutable bookkeeping of one solve (not a result): iterations, accuracy, domain."""
+
+    kappa: float
+    x_hat: float
+    iterations: int = 0
+    folds: list = field(default_factory=list)
+
+
+def half_width(c: float, beta: float, x_hat: float) -> float:
+    """Truncation X = x_hat sqrt(max(1, |c| + |beta|/2)): the contact scale times x_hat."""
+    return x_hat * math.sqrt(max(1.0, abs(c) + 0.5 * abs(beta)))
+
+
+def solve_on(x, z_guess, params, ctx: Context, stage, max_iter=25, step_tol=1e-11):
+    m = make_mesh(x, params)
+    res = newton(m, z_guess, params, max_iter=max_iter, stage=stage, step_tol=step_tol)
+    ctx.iterations += res.iterations
+    return m, res.z
+
+
+def remesh(m, z, params, ctx: Context, stage, kappa=None, step_tol=1e-11):
+    """Adapt the mesh to the solution z, interpolate and re-solve at fixed params."""
+    _, c, _, _ = unpack(z)
+    X = half_width(c[0], params.beta, ctx.x_hat)
+    x_new = meshing.adapted_nodes(m, z, params, ctx.kappa if kappa is None else kappa, X)
+    z_guess = meshing.interpolate_solution(m, z, params, x_new)
+    return solve_on(x_new, z_guess, params, ctx, stage, step_tol=step_tol)
+
+
+def _with_s(params: Params, which: str, s: float) -> Params:
+    return replace(params, lam=math.exp(s)) if which == "loglam" else replace(params, beta=s)
+
+
+def _s_of(params: Params, which: str) -> float:
+    return math.log(params.lam) if which == "loglam" else params.beta
+
+
+def _dr_ds(m, z, params, which, r0):
+    s = _s_of(params, which)
+    ds = 1e-7 * max(1.0, abs(s))
+    pp = _with_s(params, which, s + ds)
+    r1 = residual_and_jacobian(make_mesh(m.x, pp), z, pp, jacobian=False)[0]
+    return (r1 - r0) / ds
+
+
+def tangent(m, z, params: Params, which: str):
+    """dz/ds from J dz/ds = -dr/ds."""
+    r0, ab = residual_and_jacobian(m, z, params)
+    return solve_banded(BANDS, ab, -_dr_ds(m, z, params, which, r0), overwrite_ab=True,
+                        check_finite=False)
+
+
+def natural_continuation(m, z, params: Params, target: float, which: str, ctx: Context):
+    """Follow the branch to s = target by natural-parameter steps; on a stall switch to
+    pseudo-arclength continuation from the last converged point."""
+    s = _s_of(params, which)
+    s_end = math.log(target) if which == "loglam" else target
+    ds = s_end - s
+    if which == "loglam":
+        ds = math.copysign(min(abs(ds), math.log(4.0)), ds)
+    failures = 0
+    stage = f"continuation in {'lam' if which == 'loglam' else 'beta'}"
+    while s != s_end:
+        ds = math.copysign(min(abs(ds), abs(s_end - s)), s_end - s)
+        s_new = s_end if abs(s_end - (s + ds)) < 1e-13 * max(1.0, abs(s_end)) else s + ds
+        pnew = _with_s(params, which, s_new)
+        try:
+            z_pred = z + (s_new - s) * tangent(m, z, params, which)
+            mnew = make_mesh(m.x, pnew)
+            if not min_film(mnew, z_pred, pnew.lam) > 0.0:
+                z_pred = z
+            res = newton(mnew, z_pred, pnew, max_iter=12, stage=stage)
+            ctx.iterations += res.iterations
+            m, z = remesh(mnew, res.z, pnew, ctx, stage)
+        except ConvergenceError:
+            failures += 1
+            ds *= 0.4
+            if failures >= 3 and abs(ds) < 0.05 * max(1.0, abs(s_end - s)):
+                # stalled (turning point or a sharp transition): walk past it by arclength
+                m, z, params = arclength_continuation(m, z, params, s_end, which, ctx,
+                                                      escape=0.05)
+                s = _s_of(params, which)
+                failures = 0
+                ds = 0.05 * math.copysign(1.0, s_end - s)
+            continue
+        s, params = s_new, pnew
+        if res.iterations <= 5:
+            ds *= 2.0
+    return m, z, params
+
+
+def _weights(z):
+    p, c, H, _ = unpack(z)
+    n = p.size
+    w = np.zeros((n, 4))
+    w[:, 0] = 1.0 / (n * max(np.abs(p).max(), 1e-300) ** 2)
+    w[0, 1] = 1.0 / max(1.0, abs(c[0])) ** 2
+    w[0, 2] = 1.0 / max(abs(H[0]), 1e-300) ** 2
+    return w.ravel()
+
+
+def _unit_tangent(m, z, params, which, w, orient):
+    b = tangent(m, z, params, which)
+    norm = math.sqrt(float(np.dot(w * b, b)) + 1.0)
+    tz, ts = b / norm, 1.0 / norm
+    if orient(tz, ts) < 0:
+        tz, ts = -tz, -ts
+    return tz, ts
+
+
+def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: Context,
+                           max_steps: int = 400, escape: float | None = None):
+    """Pseudo-arclength continuation from a converged (m, z, params) toward s = s_end.
+
+    Returns at s_end, or (with ``escape``) as soon as s has moved past the starting
+    point by ``escape`` toward s_end with the branch heading there (|t_s| > 0.5), so that
+    cheaper natural continuation can resume."""
+    name = "lam" if which == "loglam" else "beta"
+    stage = f"arclength continuation in {name}"
+    s = _s_of(params, which)
+    direction = math.copysign(1.0, s_end - s)
+    w = _weights(z)
+    tz, ts = _unit_tangent(m, z, params, which, w, lambda a, b: direction * b)
+    dsig = 0.05
+    s_start = s
+    for _ in range(max_steps):
+        z_p, s_p = z + dsig * tz, s + dsig * ts
+        try:
+            z1, s1 = _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage)
+        except ConvergenceError:
+            dsig *= 0.5
+            if dsig < 1e-6:
+                raise ConvergenceError(f"arclength continuation in {name} failed", iterations=ctx.iterations,
+                                       params=params.to_dict(), stage=stage) from None
+            continue
+        if (s1 - s_end) * (s - s_end) <= 0.0:  # crossed the target: land on it
+            theta = (s_end - s) / (s1 - s)
+            pend = _with_s(params, which, s_end)
+            m, zz = solve_on(m.x, z + theta * (z1 - z), pend, ctx, stage)
+            m, zz = remesh(m, zz, pend, ctx, stage)
+            return m, zz, pend
+        p1 = _with_s(params, which, s1)
+        if ts * direction < 0 or (s1 - s) * direction < 0:
+            ctx.folds.append((name, math.exp(s) if which == "loglam" else s))
+        try:
+            m1, z1r = remesh(make_mesh(m.x, p1), z1, p1, ctx, stage)
+            m, z1 = m1, z1r
+        except ConvergenceError:
+            pass  # keep the old mesh near the fold, where the fixed-s problem is singular
+        old_tz, old_ts, old_m = tz, ts, m
+        w = _weights(z1)
+
+        def orient(a, b, old=(old_tz, old_ts)):
+            # compare only the scalar directions (c, h*, s): meshes may differ
+            ca, Ha = unpack(a)[1][0], unpack(a)[2][0]
+            co, Ho = unpack(old[0])[1][0], unpack(old[0])[2][0]
+            return w[1] * ca * co + w[2] * Ha * Ho + b * old[1]
+
+        z, s, params = z1, s1, p1
+        tz, ts = _unit_tangent(m, z, params, which, w, orient)
+        dsig = min(dsig * 1.6, 2.0)
+        if escape is not None and (s - s_start) * direction > escape and ts * direction > 0.5:
+            return m, z, params
+    lam_or_beta = [f for f in ctx.folds]
+    raise ConvergenceError(
+        f"the solution branch turns back (fold in {name} near "
+        f"{lam_or_beta[-1][1] if lam_or_beta else float('nan'):.6g}) and did not reach "
+        f"{name} = {math.exp(s_end) if which == 'loglam' else s_end:.6g} within {max_steps} steps",
+        iterations=ctx.iterations, params=params.to_dict(), stage=stage)
+
+
+def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, tol=1e-10):
+    z, s = z_p.copy(), s_p
+    for it in range(1, max_iter + 1):
+        pp = _with_s(params, which, s)
+        mm = make_mesh(m.x, pp)
+        if not min_film(mm, z, pp.lam) > 0.0:
+            raise ConvergenceError("h <= 0 in arclength corrector", params=pp.to_dict(), stage=stage)
+        r, ab = residual_and_jacobian(mm, z, pp)
+        rs = _dr_ds(mm, z, pp, which, r)
+        g = float(np.dot(w * tz, z - z_p) + ts * (s - s_p))
+        try:
+            ab_sol = solve_banded(BANDS, ab, np.column_stack([-r, -rs]), overwrite_ab=True,
+                                  check_finite=False)
+        except (np.linalg.LinAlgError, ValueError):
+            raise ConvergenceError("singular Jacobian in arclength corrector", params=pp.to_dict(),
+                                   stage=stage) from None
+        a, b = ab_sol[:, 0], ab_sol[:, 1]
+        denom = float(np.dot(w * tz, b) + ts)
+        if denom == 0.0 or not np.isfinite(denom):
+            raise ConvergenceError("degenerate arclength system", params=pp.to_dict(), stage=stage)
+        dsv = (-g - float(np.dot(w * tz, a))) / denom
+        dz = a + dsv * b
+        t = 1.0
+        while t > 1e-3:
+            zt = z + t * dz
+            if min_film(make_mesh(m.x, _with_s(params, which, s + t * dsv)), zt, math.exp(s + t * dsv) if which == "loglam" else pp.lam) > 0.0:
+                break
+            t *= 0.5
+        z, s = z + t * dz, s + t * dsv
+        ctx.iterations += 1
+        step = max(np.abs(unpack(dz)[0]).max() / max(np.abs(unpack(z)[0]).max(), 1e-300),
+                   abs(dsv) / max(1.0, abs(s))) * t
+        if t == 1.0 and step < tol:
+            return z, s
+    raise ConvergenceError("arclength corrector did not converge", params=params.to_dict(), stage=stage)

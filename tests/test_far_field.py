@@ -1,0 +1,117 @@
+"""The far-field closure against independent routes: a SymPy series and the ODE itself.
+
+The truncated domain [-X, X] is closed by the series of numerics.far_field. Here the
+series is re-derived with SymPy (pattern averaged over a period), and the full
+oscillatory tails are checked by integrating p' = lam (h - h*)/h^3 with DOP853 from
+|x| = 200 w (where the series is 200^8 times more accurate than at X) in to |x| = X.
+"""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.integrate import solve_ivp
+
+import numerics as n
+from numerics.far_field import (friction_tail, load_tail, pressure_drag_tail, pressure_tail,
+                                shear_tail)
+
+
+def test_pressure_series_matches_sympy():
+    u, lam, c, H, b, t = sp.symbols("u lam c H beta t")
+    a = sp.symbols("a3:10")
+    p = sum(a[i] * u ** (i + 3) for i in range(7))
+    h = 1 / u**2 - c + p + b / 2 * sp.cos(t)
+    F = sp.series(lam * (h - H) / h**3, u, 0, 11).removeO()
+    Fbar = sp.expand(sp.integrate(sp.expand(F), (t, 0, 2 * sp.pi)) / (2 * sp.pi))
+    eq = sp.expand(-(u**2) * sp.diff(p, u) - Fbar)  # dp/dx = -u^2 dp/du
+    sol = sp.solve([eq.coeff(u, k) for k in range(4, 11)], a, dict=True)[0]
+    vals = {lam: 0.7, c: -0.4, H: 1.1, b: 0.0}
+    params = n.Params(0.7, 0.3, 0.0)
+    x = 7.0
+    series = sum(float(sol[a[i]].subs(vals)) * x ** -(i + 3) for i in range(7))
+    assert pressure_tail(x, -0.4, 1.1, params)[0] == pytest.approx(series, rel=1e-14, abs=0)
+    # the beta^2 (period-averaged) terms
+    vals[b] = 1.7
+    params = n.Params(0.7, 0.3, 1.7)
+    series = sum(float(sol[a[i]].subs(vals)) * x ** -(i + 3) for i in range(7))
+    p_num = pressure_tail(x, -0.4, 1.1, params)[0]
+    osc = -0.7 * 1.7 * (x**-6 * math.sin(params.k * x) / params.k
+                        - 6 * x**-7 * math.cos(params.k * x) / params.k**2)
+    assert p_num - osc == pytest.approx(series, rel=1e-14, abs=0)
+
+
+def _integrate_tail(params, c, H, x_far, x_near):
+    """p, int p, int wall, int shear, int pressure-drag from x_far in to x_near (ODE)."""
+    lam = params.lam
+
+    def g(x):
+        return x * x + 0.5 * params.beta * math.cos(params.k * x + params.phase)
+
+    def gp(x):
+        return 2 * x - 0.5 * params.beta * params.k * math.sin(params.k * x + params.phase)
+
+    def rhs(x, y):
+        p = y[0]
+        h = p + g(x) - c
+        return [lam * (h - H) / h**3, p, lam * (2 / (3 * h) - H / (2 * h * h)),
+                lam * (-1 / (3 * h) + H / (2 * h * h)), -gp(x) * p]
+
+    p0 = pressure_tail(x_far, c, H, params)[0]
+    sol = solve_ivp(rhs, (x_far, x_near), [p0, 0, 0, 0, 0], method="DOP853", rtol=1e-13,
+                    atol=1e-22)
+    return sol.y[:, -1]
+
+
+@pytest.mark.parametrize("lam, alpha, beta, phase, c, H", [
+    (0.5, 0.1, 1.0, 0.0, 0.45, 0.16),
+    (2.0, 0.3, -3.0, 1.3, 0.2, 0.6),
+    (1e4, 0.1, 10.0, 0.0, -67.0, 89.0),
+])
+def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
+    params = n.Params(lam, alpha, beta, phase)
+    w = math.sqrt(max(1.0, abs(c) + abs(beta) / 2))
+    X = 30.0 * w  # the solver's truncation (x_hat = 30)
+    far = 200.0 * w
+    right = _integrate_tail(params, c, H, far, X)      # integrals from far down to X: minus
+    left = _integrate_tail(params, c, H, -far, -X)     # integrals from -far up to -X: plus
+    # pressure at both truncation points, relative to the leading term lam/(3X^3)
+    scale = lam / (3 * X**3)
+    for x_end, y in ((X, right), (-X, left)):
+        err = abs(pressure_tail(x_end, c, H, params)[0] - y[0]) / scale
+        assert err < 1e-8, f"pressure tail at x={x_end}: relative error {err:.2e}"
+    # integrals over both tails: ODE integrals run inward, so the right ones change sign;
+    # beyond |x| = far the series is used (its truncation error there is (X/far)^8 ~ 1e-18
+    # of its error at X, which is what is being tested)
+    def beyond(tail):
+        v = tail(-far, far, c, H, params)
+        return v[0] if isinstance(v, tuple) else v
+
+    checks = {
+        "load": (load_tail(-X, X, c, H, params)[0], left[1] - right[1] + beyond(load_tail),
+                 lam / X**2),
+        "wall drag": (friction_tail(-X, X, c, H, params),
+                      left[2] - right[2] + beyond(friction_tail), lam / X),
+        "shear": (shear_tail(-X, X, c, H, params), left[3] - right[3] + beyond(shear_tail),
+                  lam / X),
+        "pressure drag": (pressure_drag_tail(-X, X, c, H, params),
+                          left[4] - right[4] + beyond(pressure_drag_tail), lam / X),
+    }
+    for name, (series, ode, sc) in checks.items():
+        err = abs(series - ode) / sc
+        assert err < 1e-7, f"{name} tail: series {series:.15e} vs ODE {ode:.15e} ({err:.2e})"
+
+
+def test_truncation_error_below_estimate():
+    """Doubling the domain changes c, h*, mu by less than the reported error estimate."""
+    from numerics.full_solver import solve_newton
+
+    params = n.Params(0.5, 0.1, 1.0)
+    a = solve_newton(params, tol=1e-9, x_hat=30.0)
+    b = solve_newton(params, tol=1e-9, x_hat=60.0)
+    for q in ("c", "h_star", "mu"):
+        qa, qb = getattr(a, q), getattr(b, q)
+        rel = abs(qa - qb) / max(abs(qb), b.h_star)
+        assert rel < a.error_estimate + b.error_estimate + 1e-10, (
+            f"{q}: domain doubling changed it by {rel:.2e} (estimates {a.error_estimate:.1e})")

@@ -1,0 +1,6 @@
+"""softlube verification: checks of numerics against asymptotics, and the command line.
+
+Components
+----------
+cli      the ``softlube`` console script (solve, dry, constants).
+"""
