@@ -172,9 +172,23 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         if (s1 - s_end) * (s - s_end) <= 0.0:  # crossed the target: land on it
             theta = (s_end - s) / (s1 - s)
             pend = _with_s(params, which, s_end)
-            m, zz = solve_on(m.x, z + theta * (z1 - z), pend, ctx, stage)
-            m, zz = remesh(m, zz, pend, ctx, stage)
-            return m, zz, pend
+            mend = make_mesh(m.x, pend)
+            for guess in (z + theta * (z1 - z), z1 if theta > 0.5 else z, z if theta > 0.5 else z1):
+                if not min_film(mend, guess, pend.lam) > 0.0:
+                    continue
+                try:
+                    mm, zz = solve_on(m.x, guess, pend, ctx, stage)
+                    return (*remesh(mm, zz, pend, ctx, stage), pend)
+                except ConvergenceError as exc:
+                    import os
+                    if os.environ.get("SOFTLUBE_DEBUG"):
+                        print("landing failed:", exc)
+            dsig *= 0.5  # could not land from this step: take a shorter one
+            if dsig < 1e-6:
+                raise ConvergenceError(f"arclength continuation in {name} could not land on the "
+                                       "target", iterations=ctx.iterations, params=params.to_dict(),
+                                       stage=stage)
+            continue
         p1 = _with_s(params, which, s1)
         if ts * direction < 0 or (s1 - s) * direction < 0:
             ctx.folds.append((name, math.exp(s) if which == "loglam" else s))

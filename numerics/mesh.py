@@ -118,15 +118,40 @@ def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: fl
 
 
 def interpolate_solution(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.ndarray) -> np.ndarray:
-    """Initial guess on nodes x_new from solution z on mesh (p linear through nodes and
-    Hermite midpoints; c, h* carried; cumulative load recomputed)."""
-    from .hermite_simpson import pack
+    """Initial guess on nodes x_new from the solution z on mesh.
 
+    p is the cubic Hermite interpolant (nodal p and p' = F), which keeps the O(d^4)
+    accuracy of the discretisation; where that would make the film thinner than half of
+    a positivity-preserving interpolant of h (piecewise linear in log h through nodes and
+    Hermite midpoints), the latter is used instead, so the guess always has h > 0.
+    c and h* are carried over; the cumulative load is recomputed."""
+    from .hermite_simpson import flux_function, pack
+
+    p, c, H, _ = unpack(z)
+    cc, HH = c[0], H[0]
+    x = mesh.x
+    h = p + mesh.g - cc
+    F = flux_function(h, HH, params.lam)[0]
+    i = np.clip(np.searchsorted(x, x_new, side="right") - 1, 0, x.size - 2)
+    d = x[i + 1] - x[i]
+    t = (x_new - x[i]) / d
+    t2, t3 = t * t, t * t * t
+    p_new = ((2 * t3 - 3 * t2 + 1) * p[i] + (t3 - 2 * t2 + t) * d * F[i]
+             + (-2 * t3 + 3 * t2) * p[i + 1] + (t3 - t2) * d * F[i + 1])
+    g_new = surface_on(x_new, params)
+    h_herm = p_new + g_new - cc
     y, _, P = _merged(mesh, z, params)
-    p_new = np.interp(x_new, y, P)
-    _, c, H, _ = unpack(z)
+    h_log = np.exp(np.interp(x_new, y, np.log(P + surface_on(y, params) - cc)))
+    bad = ~(h_herm > 0.5 * h_log)
+    p_new[bad] = h_log[bad] - g_new[bad] + cc
     lam_cum = np.concatenate([[0.0], np.cumsum(0.5 * (p_new[1:] + p_new[:-1]) * np.diff(x_new))])
-    return pack(p_new, c[0], H[0], lam_cum)
+    return pack(p_new, cc, HH, lam_cum)
+
+
+def surface_on(x, params):
+    from .geometry import surface
+
+    return surface(x, params)
 
 
 def mesh_from_nodes(x: np.ndarray, params: Params) -> Mesh:
