@@ -5,7 +5,7 @@ own residual-controlled mesh refinement) on the same truncated problem,
     p(x_0) = T(x_0),  Lam(x_0) = 0,  p(x_n) = T(x_n),  Lam(x_n) + W_tail = 4/3,
 
 with the far-field closure T, W_tail of :mod:`numerics.far_field`. Its initial guess is
-the Newton solution at a loose tolerance (1e-4) subsampled to a coarse mesh: solve_bvp
+the Newton solution at a loose tolerance (1e-4) on its (coarse) mesh: solve_bvp
 then converges to its own discrete solution, so agreement with the Newton method at
 tight tolerance checks the discretisation, the Jacobian-free corrector and the mesh
 control, not the guess. The error estimate compares the solutions at tol and tol/10.
@@ -133,10 +133,7 @@ def solve_bvp_method(params: Params, tol: float = 1e-8, *, max_nodes: int = 300_
 
     t0 = time.perf_counter()
     guess = solve_newton(params, tol=1e-4)
-    step = max(1, guess.x.size // 400)
-    x = guess.x[::step]
-    if x[-1] != guess.x[-1]:
-        x = np.append(x, guess.x[-1])
+    x = guess.x  # the loose-tolerance mesh: it resolves the pattern and the films
     spline = CubicSpline(x, np.interp(x, guess.x, guess.p))
     refs = (spline, spline.derivative(), spline.antiderivative())
     y = np.zeros((2, x.size))

@@ -28,6 +28,8 @@ from .hermite_simpson import BANDS, make_mesh, min_film, residual_and_jacobian, 
 from .newton import newton
 from .params import Params
 
+ARC_P_NODES = 50  # p enters the arclength norm as an RMS over this many nodes
+
 __all__ = ["Context", "solve_on", "remesh", "natural_continuation", "arclength_continuation",
            "half_width"]
 
@@ -40,6 +42,13 @@ class Context:
     x_hat: float
     iterations: int = 0
     folds: list = field(default_factory=list)
+    max_iterations: int = 6000  # Newton iterations per solve before giving up
+
+    def check_budget(self, params: Params, stage: str):
+        if self.iterations > self.max_iterations:
+            raise ConvergenceError(
+                f"iteration budget exhausted ({self.iterations} > {self.max_iterations} Newton "
+                "iterations)", iterations=self.iterations, params=params.to_dict(), stage=stage)
 
 
 def half_width(c: float, beta: float, x_hat: float) -> float:
@@ -97,6 +106,7 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
     failures = 0
     stage = f"continuation in {'lam' if which == 'loglam' else 'beta'}"
     while s != s_end:
+        ctx.check_budget(params, stage)
         ds = math.copysign(min(abs(ds), abs(s_end - s)), s_end - s)
         s_new = s_end if abs(s_end - (s + ds)) < 1e-13 * max(1.0, abs(s_end)) else s + ds
         pnew = _with_s(params, which, s_new)
@@ -129,7 +139,7 @@ def _weights(z):
     p, c, H, _ = unpack(z)
     n = p.size
     w = np.zeros((n, 4))
-    w[:, 0] = 1.0 / (n * max(np.abs(p).max(), 1e-300) ** 2)
+    w[:, 0] = 1.0 / (min(n, ARC_P_NODES) * max(np.abs(p).max(), 1e-300) ** 2)
     w[0, 1] = 1.0 / max(1.0, abs(c[0])) ** 2
     w[0, 2] = 1.0 / max(abs(H[0]), 1e-300) ** 2
     return w.ravel()
@@ -160,6 +170,7 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
     dsig = 0.05
     s_start = s
     for _ in range(max_steps):
+        ctx.check_budget(params, stage)
         z_p, s_p = z + dsig * tz, s + dsig * ts
         try:
             z1, s1 = _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage)

@@ -82,6 +82,9 @@ def _equidistribute(y: np.ndarray, rho: np.ndarray) -> np.ndarray:
     return x
 
 
+WEAK_PATTERN = 0.01
+
+
 def pattern_spacing(params: Params, n_pattern: int) -> float:
     return np.inf if params.beta == 0.0 else 2.0 * params.alpha / n_pattern
 
@@ -89,12 +92,18 @@ def pattern_spacing(params: Params, n_pattern: int) -> float:
 def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: float,
                   n_pattern: int = 12, max_nodes: int = 400_000) -> np.ndarray:
     """New nodes on [-X, X] equidistributing the HS error indicator of the solution z."""
-    y, F, _ = _merged(mesh, z, params)
+    y, F, P = _merged(mesh, z, params)
     d4 = fourth_derivative(y, F)
     with np.errstate(divide="ignore"):
         d_err = kappa / np.maximum(d4, 1e-300) ** 0.2
     d_far = 0.15 * np.maximum(np.abs(y), 1.0)
-    d = np.minimum(np.minimum(d_err, d_far), pattern_spacing(params, n_pattern))
+    d_pat = pattern_spacing(params, n_pattern)
+    if np.isfinite(d_pat):
+        # where the pattern is a weak perturbation of the film (|beta|/2 < WEAK h) half the
+        # floor suffices: the error indicator still sees it, and Richardson checks the result
+        h = P + surface_on(y, params) - unpack(z)[1][0]
+        d_pat = np.where(0.5 * abs(params.beta) < WEAK_PATTERN * h, 2.0 * d_pat, d_pat)
+    d = np.minimum(np.minimum(d_err, d_far), d_pat)
     rho = _limit_ratio(1.0 / d, y)
     if X > y[-1] or -X < y[0]:  # extend with the far-field spacing
         yl = np.linspace(-X, y[0], 50, endpoint=False) if -X < y[0] else np.empty(0)
