@@ -190,10 +190,8 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
                 try:
                     mm, zz = solve_on(m.x, guess, pend, ctx, stage)
                     return (*remesh(mm, zz, pend, ctx, stage), pend)
-                except ConvergenceError as exc:
-                    import os
-                    if os.environ.get("SOFTLUBE_DEBUG"):
-                        print("landing failed:", exc)
+                except ConvergenceError:
+                    pass
             dsig *= 0.5  # could not land from this step: take a shorter one
             if dsig < 1e-6:
                 raise ConvergenceError(f"arclength continuation in {name} could not land on the "

@@ -33,11 +33,29 @@ __all__ = [
     "shear_tail",
     "pressure_drag_tail",
     "series_tail",
+    "pressure_coefficients",
 ]
 
 
 def _G(x, n):
     return x ** (1 - n) / (1 - n)
+
+
+def pressure_coefficients(c: float, h_star: float, params: Params):
+    """Non-oscillatory far-field coefficients a_n of p ~ sum a_n x^-n and their partial
+    derivatives with respect to c and h*: three dicts {n: value}."""
+    lam, b2, H = params.lam, params.beta**2, h_star
+    a = {
+        3: -lam / 3.0,
+        5: -lam * (2 * c - H) / 5.0,
+        7: -3 * lam * (8 * c * c - 8 * c * H + b2) / 56.0,
+        8: -lam * lam / 12.0,
+        9: -lam * (16 * c**3 - 24 * H * c * c + 6 * b2 * c - 3 * H * b2) / 36.0,
+    }
+    da_dc = {5: -2 * lam / 5.0, 7: -3 * lam * (16 * c - 8 * H) / 56.0,
+             9: -lam * (48 * c * c - 48 * H * c + 6 * b2) / 36.0}
+    da_dh = {5: lam / 5.0, 7: 3 * lam * 8 * c / 56.0, 9: lam * (24 * c * c + 3 * b2) / 36.0}
+    return a, da_dc, da_dh
 
 
 def pressure_tail(x: float, c: float, h_star: float, params: Params):
@@ -47,52 +65,25 @@ def pressure_tail(x: float, c: float, h_star: float, params: Params):
     -------
     p, dp_dc, dp_dh : float
     """
-    lam, beta = params.lam, params.beta
+    a, da_dc, da_dh = pressure_coefficients(c, h_star, params)
     u = 1.0 / x
-    u2 = u * u
-    u3 = u2 * u
-    u5 = u3 * u2
-    u7 = u5 * u2
-    u8 = u7 * u
-    u9 = u8 * u
-    a3 = -lam / 3.0
-    a5 = -lam * (2 * c - h_star) / 5.0
-    a7 = -3 * lam * (8 * c * c - 8 * c * h_star + beta * beta) / 56.0
-    a8 = -lam * lam / 12.0
-    a9 = -lam * (16 * c**3 - 24 * h_star * c * c + 6 * beta * beta * c - 3 * h_star * beta * beta) / 36.0
-    p = a3 * u3 + a5 * u5 + a7 * u7 + a8 * u8 + a9 * u9
-    dp_dc = (
-        -lam * 2 / 5.0 * u5
-        - 3 * lam * (16 * c - 8 * h_star) / 56.0 * u7
-        - lam * (48 * c * c - 48 * h_star * c + 6 * beta * beta) / 36.0 * u9
-    )
-    dp_dh = lam / 5.0 * u5 + 3 * lam * 8 * c / 56.0 * u7 + lam * (24 * c * c + 3 * beta * beta) / 36.0 * u9
+    p = sum(an * u**n for n, an in a.items())
+    dp_dc = sum(v * u**n for n, v in da_dc.items())
+    dp_dh = sum(v * u**n for n, v in da_dh.items())
+    lam, beta = params.lam, params.beta
     if beta != 0.0:
-        k, ph = params.k, params.phase
-        arg = k * x + ph
-        p += -lam * beta * (u3 * u3 * np.sin(arg) / k - 6 * u7 * np.cos(arg) / (k * k))
+        k, arg = params.k, params.k * x + params.phase
+        p += -lam * beta * (u**6 * np.sin(arg) / k - 6 * u**7 * np.cos(arg) / (k * k))
     return p, dp_dc, dp_dh
 
 
 def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params):
     """int p dx over (-inf, x_left) and (x_right, inf), with derivatives (d/dc, d/dh*)."""
+    a, da_dc, da_dh = pressure_coefficients(c, h_star, params)
+    W = series_tail(a, x_left, x_right)
+    dW_dc = series_tail(da_dc, x_left, x_right)
+    dW_dh = series_tail(da_dh, x_left, x_right)
     lam, beta = params.lam, params.beta
-    a3 = -lam / 3.0
-    a5 = -lam * (2 * c - h_star) / 5.0
-    a7 = -3 * lam * (8 * c * c - 8 * c * h_star + beta * beta) / 56.0
-    a8 = -lam * lam / 12.0
-    a9 = -lam * (16 * c**3 - 24 * h_star * c * c + 6 * beta * beta * c - 3 * h_star * beta * beta) / 36.0
-
-    def D(n):
-        return _G(x_left, n) - _G(x_right, n)
-
-    W = a3 * D(3) + a5 * D(5) + a7 * D(7) + a8 * D(8) + a9 * D(9)
-    dW_dc = (
-        -lam * 2 / 5.0 * D(5)
-        - 3 * lam * (16 * c - 8 * h_star) / 56.0 * D(7)
-        - lam * (48 * c * c - 48 * h_star * c + 6 * beta * beta) / 36.0 * D(9)
-    )
-    dW_dh = lam / 5.0 * D(5) + 3 * lam * 8 * c / 56.0 * D(7) + lam * (24 * c * c + 3 * beta * beta) / 36.0 * D(9)
     if beta != 0.0:
         k, ph = params.k, params.phase
 
@@ -161,7 +152,7 @@ def pressure_drag_tail(x_left: float, x_right: float, c: float, h_star: float,
                        params: Params) -> float:
     """Tails of -h_top'(x) p = -(2x - (beta k/2) sin(k x + phase)) p with the p series."""
     lam, beta = params.lam, params.beta
-    a = _pressure_coefficients(c, h_star, params)
+    a = pressure_coefficients(c, h_star, params)[0]
     b = {n - 1: -2.0 * an for n, an in a.items()}
     # mean of (beta k/2) sin(kx+phase) times the oscillatory pressure -lam beta u^6 sin/k
     b[6] = b.get(6, 0.0) - lam * beta * beta / 4.0
@@ -179,14 +170,3 @@ def pressure_drag_tail(x_left: float, x_right: float, c: float, h_star: float,
         amp = 2.0 * lam * beta / k
         T += amp * (-(x_left**-5) * np.cos(k * x_left + ph) / k + x_right**-5 * np.cos(k * x_right + ph) / k)
     return T
-
-
-def _pressure_coefficients(c, h_star, params):
-    lam, beta, H = params.lam, params.beta, h_star
-    return {
-        3: -lam / 3.0,
-        5: -lam * (2 * c - H) / 5.0,
-        7: -3 * lam * (8 * c * c - 8 * c * H + beta * beta) / 56.0,
-        8: -lam * lam / 12.0,
-        9: -lam * (16 * c**3 - 24 * H * c * c + 6 * beta * beta * c - 3 * H * beta * beta) / 36.0,
-    }

@@ -67,12 +67,15 @@ class Solution:
     cumulative_lift_values: np.ndarray = field(repr=False, default=None)
 
     def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray]:
-        """(x, D(x)) with D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds, the drag
-        accumulated on the cylinder; D(+inf) = drag."""
+        """(x, D(x)) at the nodes, D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds: the
+        drag accumulated on the cylinder (cylinder-form traction, left far-field tail
+        included). D(+inf) = drag; the right tail beyond the last node, O(lam/X), is not in
+        the array."""
         return self.x, self.cumulative_drag_values
 
     def cumulative_lift(self) -> tuple[np.ndarray, np.ndarray]:
-        """(x, L(x)) with L(x) = int_{-inf}^x p ds; L(+inf) = load = 4/3."""
+        """(x, L(x)) at the nodes, L(x) = int_{-inf}^x p ds (left tail included);
+        L(+inf) = load = 4/3, the right tail beyond the last node not being in the array."""
         return self.x, self.cumulative_lift_values
 
     def to_dict(self) -> dict:

@@ -130,3 +130,42 @@ def test_convergence_error_carries_diagnostics():
     assert e.iterations > 0 and e.residual > 0
     assert "residual" in str(e) and "iterations" in str(e)
     assert set(e.diagnostics()) == {"residual", "iterations", "params", "stage"}
+
+
+@pytest.mark.parametrize("case", [(1.0, 0.1, 0.0), (20.0, 1.0, 1.0)])
+def test_tol_1e10_met_against_bvp(case):
+    """At tol = 1e-10 the true error (against solve_bvp at tol 1e-10, whose own estimate is
+    ~1e-11) is below tol."""
+    a = n.solve(n.Params(*case), tol=1e-10)
+    b = n.solve(n.Params(*case), tol=1e-10, method="bvp")
+    for q in ("c", "h_star", "mu"):
+        err = abs(getattr(a, q) - getattr(b, q)) / max(abs(getattr(a, q)), a.h_star)
+        assert err < 1e-10, f"{q}: {err:.2e}"
+
+
+def test_small_lam_patterned_approaches_dry_contact():
+    """A weak, long pattern (alpha = 1, beta = 0.5: one contact patch): c -> the exact dry
+    c and p -> the dry pressure as lam -> 0, at the film rate lam^(1/2)."""
+    dry = n.dry_contact(1.0, 0.5)
+    lams = [1e-3, 4e-3, 1.6e-2]
+    sols = [n.solve(n.Params(lam, 1.0, 0.5), tol=1e-9) for lam in lams]
+    gap = [abs(s.c - dry.c) for s in sols]
+    slopes = np.diff(np.log(gap)) / np.diff(np.log(lams))
+    assert np.all(np.abs(slopes - 0.5) < 0.06), f"local exponents {slopes}"
+    dev = [np.abs(s.p - dry.pressure(s.x)).max() for s in sols]
+    assert dev[0] < dev[1] < dev[2] and dev[0] < 0.02, dev
+
+
+def test_cumulative_forces_end_on_the_totals(panel_solutions):
+    from numerics.far_field import load_tail, pressure_drag_tail, shear_tail
+
+    s = panel_solutions["profile"]
+    x, D = s.cumulative_drag()
+    x, L = s.cumulative_lift()
+    right = (shear_tail(1e300, x[-1], s.c, s.h_star, s.params)
+             + pressure_drag_tail(1e300, x[-1], s.c, s.h_star, s.params))
+    assert abs(D[-1] + right - s.drag) < 2e-7 * s.drag  # cylinder vs wall form, as above
+    assert abs(L[-1] + load_tail(1e300, x[-1], s.c, s.h_star, s.params)[0] - 4 / 3) < 1e-10
+    # the lift accumulates monotonically over the inlet side, where p > 0
+    inlet = (x < -1.2)
+    assert np.all(np.diff(L[inlet]) >= -1e-14)
