@@ -99,7 +99,7 @@ def solve_hierarchy(kernel, n_lam: int, n_drag: int, eps=None, eps_order=None) -
         # [Lambda^n] of sum_m (1/m!) d^m/db^m [<H^-2> - H* <H^-3>](a) (Lambda P)^m
         rhs = 6 * (kernel(2, 0) * (1 if n == 0 else 0) - Sfull[n] * kernel(3, 0))  # m = 0
         for m in range(1, n + 1):
-            for i in range(0, n):  # i = power of Lambda taken from the H* series
+            for i in range(n):  # i = power of Lambda taken from the H* series
                 ci = powers[m][n - i]
                 if ci == 0:
                     continue
@@ -123,8 +123,8 @@ def solve_hierarchy(kernel, n_lam: int, n_drag: int, eps=None, eps_order=None) -
     D = []
     for n in range(n_drag + 1):
         integrand = sp.Integer(0)
-        for m in range(0, n + 1):
-            for i in range(0, n + 1):
+        for m in range(n + 1):
+            for i in range(n + 1):
                 ci = (sp.Integer(1) if n - i == 0 else 0) if m == 0 else powers[m][n - i]
                 if ci == 0:
                     continue

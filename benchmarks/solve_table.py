@@ -71,7 +71,7 @@ def main(argv=None):
                 os.fsync(fh.fileno())
             print(json.dumps(row), flush=True)
     rows = [json.loads(x) for x in out.read_text().splitlines() if x.strip()]
-    print(f"\n| lam | alpha | beta | c | h* | mu | err est | newton-bvp | wall_s | nodes |")
+    print("\n| lam | alpha | beta | c | h* | mu | err est | newton-bvp | wall_s | nodes |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (r["alpha"] != 0.1, r["lam"], r["beta"])):
         if "c" not in r:

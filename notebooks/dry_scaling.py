@@ -22,7 +22,7 @@ from asymptotics import dry_scaling as ds
 
 print("load(C) =", ds.continuum_load())
 for k, v in ds.laws().items():
-    print(f"{k:28s} {str(v):28s} {float(v):.10g}")
+    print(f"{k:28s} {v!s:28s} {float(v):.10g}")
 
 # %% [markdown]
 # $c + \beta/2 = \sqrt{8/3}\,\beta^{1/4} - \tfrac19\beta^{-1/2}$,

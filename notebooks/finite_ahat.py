@@ -24,8 +24,6 @@
 # %%
 import math
 
-import sympy as sp
-
 from asymptotics import finite_ahat as fa
 
 print("D1 =", fa.drag_eps1_exact())

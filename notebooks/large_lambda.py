@@ -31,7 +31,7 @@
 from asymptotics import large_lambda as ll
 
 for k, v in ll.laws().items():
-    print(f"{k:32s} {str(v):28s} {float(v):.10g}")
+    print(f"{k:32s} {v!s:28s} {float(v):.10g}")
 
 # %% [markdown]
 # Corrected versus paper form at $\lambda = 1000$ (relative $\beta^2$ coefficient of $\mu$:

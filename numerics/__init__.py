@@ -30,5 +30,13 @@ from .full_solver import METHODS, solve
 from .params import Params
 from .solution import Solution
 
-__all__ = ["Params", "Solution", "ConvergenceError", "solve", "METHODS", "dry_contact",
-           "DryContact", "__version__"]
+__all__ = [
+           "METHODS",
+           "ConvergenceError",
+           "DryContact",
+           "Params",
+           "Solution",
+           "__version__",
+           "dry_contact",
+           "solve",
+]

@@ -30,8 +30,14 @@ from .params import Params
 
 ARC_P_NODES = 50  # p enters the arclength norm as an RMS over this many nodes
 
-__all__ = ["Context", "solve_on", "remesh", "natural_continuation", "arclength_continuation",
-           "half_width"]
+__all__ = [
+    "Context",
+    "arclength_continuation",
+    "half_width",
+    "natural_continuation",
+    "remesh",
+    "solve_on",
+]
 
 
 @dataclass
@@ -73,7 +79,11 @@ def remesh(m, z, params, ctx: Context, stage, kappa=None, step_tol=1e-11):
 
 
 def _with_s(params: Params, which: str, s: float) -> Params:
-    return replace(params, lam=math.exp(s)) if which == "loglam" else replace(params, beta=s)
+    try:
+        return replace(params, lam=math.exp(s)) if which == "loglam" else replace(params, beta=s)
+    except (ValueError, OverflowError):  # a runaway step (lam under/overflow): not user input
+        raise ConvergenceError(f"continuation step left the valid range ({which} = {s:g})",
+                               params=params.to_dict(), stage=f"continuation in {which}") from None
 
 
 def _s_of(params: Params, which: str) -> float:
@@ -206,10 +216,10 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
             m, z1 = m1, z1r
         except ConvergenceError:
             pass  # keep the old mesh near the fold, where the fixed-s problem is singular
-        old_tz, old_ts, old_m = tz, ts, m
+        old_tz, old_ts = tz, ts
         w = _weights(z1)
 
-        def orient(a, b, old=(old_tz, old_ts)):
+        def orient(a, b, old=(old_tz, old_ts), w=w):
             # compare only the scalar directions (c, h*, s): meshes may differ
             ca, Ha = unpack(a)[1][0], unpack(a)[2][0]
             co, Ho = unpack(old[0])[1][0], unpack(old[0])[2][0]
@@ -230,7 +240,7 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
 
 def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, tol=1e-10):
     z, s = z_p.copy(), s_p
-    for it in range(1, max_iter + 1):
+    for _it in range(1, max_iter + 1):
         pp = _with_s(params, which, s)
         mm = make_mesh(m.x, pp)
         if not min_film(mm, z, pp.lam) > 0.0:

@@ -42,7 +42,7 @@ from scipy.optimize import brentq
 
 from .params import check_finite, check_positive
 
-__all__ = ["DryContact", "dry_contact", "DRY_LOAD"]
+__all__ = ["DRY_LOAD", "DryContact", "dry_contact"]
 
 #: The dimensionless load int p dx of every solution.
 DRY_LOAD = 4.0 / 3.0
@@ -257,7 +257,7 @@ def _output_grid(c, beta, alpha, left, right):
     half = 1.1 * math.sqrt(c + 0.5 * abs(beta))
     n = _MIN_GRID
     if beta != 0.0:
-        n = max(n, int(math.ceil(2.0 * half / (2.0 * alpha / _PTS_PER_PERIOD))) + 1)
+        n = max(n, math.ceil(2.0 * half / (2.0 * alpha / _PTS_PER_PERIOD)) + 1)
     t = np.linspace(0.0, 1.0, _PTS_PER_PATCH)
     per_patch = (left[:, None] + (right - left)[:, None] * t[None, :]).ravel()
     return np.unique(np.concatenate((np.linspace(-half, half, n), per_patch)))
@@ -447,7 +447,7 @@ def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
     p.setflags(write=False)
     return DryContact(
         alpha=alpha, beta=beta, phase=phase, c=c,
-        patches=tuple((float(a), float(b)) for a, b in zip(left, right)),
+        patches=tuple((float(a), float(b)) for a, b in zip(left, right, strict=False)),
         n_patches=int(left.size),
         mean_patch_width=total / left.size,
         total_contact_width=total,

@@ -27,13 +27,13 @@ import numpy as np
 from .params import Params
 
 __all__ = [
-    "pressure_tail",
-    "load_tail",
     "friction_tail",
-    "shear_tail",
-    "pressure_drag_tail",
-    "series_tail",
+    "load_tail",
     "pressure_coefficients",
+    "pressure_drag_tail",
+    "pressure_tail",
+    "series_tail",
+    "shear_tail",
 ]
 
 

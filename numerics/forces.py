@@ -37,7 +37,7 @@ from .geometry import surface_slope
 from .hermite_simpson import Mesh, interval_values, unpack
 from .params import Params
 
-__all__ = ["Forces", "forces", "cumulative_drag", "cumulative_lift"]
+__all__ = ["Forces", "cumulative_drag", "cumulative_lift", "forces"]
 
 
 @dataclass(frozen=True)
@@ -83,7 +83,7 @@ def _simpson(mesh, triple):
 
 def forces(mesh: Mesh, z: np.ndarray, params: Params) -> Forces:
     """Integrate the forces of a discrete solution (truncated domain + far-field tails)."""
-    p, c, H, _ = unpack(z)
+    _, c, H, _ = unpack(z)
     xl, xr = mesh.x[0], mesh.x[-1]
     cc, hh = c[0], H[0]
     ig = _integrands(mesh, z, params)
@@ -108,7 +108,7 @@ def cumulative_drag(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
     The local integrand is the traction on the cylinder, so this is the physical
     accumulation of drag along the contact; D(+inf) = drag.
     """
-    p, c, H, _ = unpack(z)
+    _, c, H, _ = unpack(z)
     xl = mesh.x[0]
     cc, hh = c[0], H[0]
     ig = _integrands(mesh, z, params)
@@ -119,7 +119,7 @@ def cumulative_drag(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
 
 def cumulative_lift(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
     """L(x) = int_{-inf}^x p ds at the nodes; L(+inf) = 4/3 at fixed load."""
-    p, c, H, _ = unpack(z)
+    _, c, H, _ = unpack(z)
     xl = mesh.x[0]
     left = load_tail(xl, 1e300, c[0], H[0], params)[0]
     inc = _integrands(mesh, z, params)["hermite_load"]

@@ -26,20 +26,18 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import replace
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from . import mesh as meshing
 from .continuation import Context, half_width, natural_continuation, remesh, solve_on
 from .errors import ConvergenceError
 from .forces import cumulative_drag, cumulative_lift, forces
-from .hermite_simpson import make_mesh, pack, unpack
+from .hermite_simpson import pack, unpack
 from .params import Params
 from .solution import Solution
 
-__all__ = ["solve", "solve_newton", "METHODS", "X_HAT"]
+__all__ = ["METHODS", "X_HAT", "solve", "solve_newton"]
 
 X_HAT = 30.0
 LAM_RIGID = 5.0

@@ -39,7 +39,7 @@ import numpy as np
 from .far_field import load_tail, pressure_tail
 from .params import Params
 
-__all__ = ["Mesh", "make_mesh", "residual_and_jacobian", "pack", "unpack", "BANDS", "LOAD"]
+__all__ = ["BANDS", "LOAD", "Mesh", "make_mesh", "pack", "residual_and_jacobian", "unpack"]
 
 LOAD = 4.0 / 3.0
 BANDS = (5, 2)  # (lower, upper) bandwidths of the Jacobian
@@ -48,7 +48,7 @@ BANDS = (5, 2)  # (lower, upper) bandwidths of the Jacobian
 class Mesh:
     """Nodes x (shape (n+1,)), interval widths d, midpoints, and the surface g there."""
 
-    __slots__ = ("x", "d", "xm", "g", "gm")
+    __slots__ = ("d", "g", "gm", "x", "xm")
 
     def __init__(self, x: np.ndarray, g: np.ndarray, gm: np.ndarray):
         self.x = x
@@ -111,8 +111,8 @@ def interval_values(mesh: Mesh, p, c, H, lam):
     pm = 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 8.0
     hm = pm + mesh.gm - cl
     Fm, Fhm, FHm = flux_function(hm, Hl, lam)
-    return dict(hL=hL, hR=hR, hm=hm, FL=FL, FR=FR, Fm=Fm, FhL=FhL, FhR=FhR, Fhm=Fhm,
-                FHL=FHL, FHR=FHR, FHm=FHm, pm=pm)
+    return {"hL": hL, "hR": hR, "hm": hm, "FL": FL, "FR": FR, "Fm": Fm, "FhL": FhL, "FhR": FhR,
+            "Fhm": Fhm, "FHL": FHL, "FHR": FHR, "FHm": FHm, "pm": pm}
 
 
 def min_film(mesh: Mesh, z: np.ndarray, lam: float) -> float:

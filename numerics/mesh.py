@@ -18,10 +18,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import ConvergenceError
 from .hermite_simpson import Mesh, interval_values, make_mesh, unpack
 from .params import Params
 
-__all__ = ["fourth_derivative", "adapted_nodes", "uniform_nodes", "interpolate_solution"]
+__all__ = ["adapted_nodes", "fourth_derivative", "interpolate_solution", "uniform_nodes"]
 
 
 def _merged(mesh: Mesh, z: np.ndarray, params: Params):
@@ -122,7 +123,8 @@ def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: fl
     # pattern floor must hold on the new grid even where y is coarser than the pattern
     total = np.sum(0.5 * (rho[1:] + rho[:-1]) * np.diff(y))
     if total > max_nodes:
-        raise MemoryError(f"adapted mesh would need {int(total)} nodes (> {max_nodes})")
+        raise ConvergenceError(f"adapted mesh would need {int(total)} nodes (> {max_nodes})",
+                               params=params.to_dict(), stage="mesh adaptation")
     return _equidistribute(y, rho)
 
 

@@ -32,7 +32,7 @@ def test_measured_exponents_from_solved_law():
     sc = np.polyfit(np.log(lams), np.log([-s["c"] for s in sol]), 1)[0]
     sm = np.polyfit(np.log(lams), np.log([s["mu"] for s in sol]), 1)[0]
     assert abs(sc - 4 / 7) < 1e-10 and abs(sm - 5 / 7) < 1e-10
-    cfun, mufun = ll.smooth_law_numeric()
+    cfun, _mufun = ll.smooth_law_numeric()
     assert abs(cfun(1e4) + sol[2]["c"] * 0 - (-ll.semi_analytic_law(1e4)["c"])) < 1e-9
 
 

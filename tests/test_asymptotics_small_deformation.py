@@ -84,8 +84,10 @@ def _numeric_series():
 
 def test_leading_order_closed_forms_by_mpmath_quadrature():
     with mp.workdps(30):
-        a = lambda x: 1 + x * x  # noqa: E731
-        J = lambda n: mp.quad(lambda x: a(x) ** -n, [-mp.inf, 0, mp.inf])  # noqa: E731
+        def a(x):
+            return 1 + x * x
+        def J(n):
+            return mp.quad(lambda x: a(x) ** -n, [-mp.inf, 0, mp.inf])
         Hs = J(2) / J(3)
         assert abs(Hs - mp.mpf(4) / 3) < 1e-25
         # D0 = int [1/H + H P0'/2], P0' = 6 (H - H*)/H^3

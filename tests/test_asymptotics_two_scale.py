@@ -78,7 +78,8 @@ def test_drag_coefficients_by_mpmath_taylor():
                 3: (2 * a * a + e * e) / 2 * r ** mp.mpf(-2.5)}[n]
 
     def D(e):
-        q = lambda f: mp.quad(f, [-mp.inf, 0, mp.inf])  # noqa: E731
+        def q(f):
+            return mp.quad(f, [-mp.inf, 0, mp.inf])
         S = q(lambda x: avg(2, 1 + x * x, e)) / q(lambda x: avg(3, 1 + x * x, e))
         return q(lambda x: 4 * avg(1, 1 + x * x, e) - 3 * S * avg(2, 1 + x * x, e))
 

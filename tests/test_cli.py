@@ -12,7 +12,7 @@ from verification import cli
 
 def run(*args):
     return subprocess.run([sys.executable, "-m", "verification.cli", *args], capture_output=True,
-                          text=True, timeout=600)
+                          text=True, timeout=600, check=False)
 
 
 def test_solve_json_fields():

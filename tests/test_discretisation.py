@@ -33,7 +33,7 @@ def test_jacobian_matches_finite_differences(lam, alpha, beta, phase):
     # keep h > 0 for the random state (the residual is only defined there)
     p = np.maximum(p, -(mesh.g - c) + 0.2)
     z = pack(p, c, 1.7, np.cumsum(p) * 0.3)
-    r, ab = residual_and_jacobian(mesh, z, params)
+    _, ab = residual_and_jacobian(mesh, z, params)
     J = _dense(ab, z.size)
     Jfd = np.zeros_like(J)
     for j in range(z.size):
@@ -69,9 +69,9 @@ def test_mesh_convergence_order_is_four(lam, beta, alpha):
     """Errors against a 16x finer mesh on a fixed graded family: slope of log err vs log dx."""
     params = n.Params(lam, alpha, beta)
     sizes = [200, 400, 800, 1600]
-    q, z, x = None, None, None
+    z, x = None, None
     out = []
-    for m in sizes + [25600]:
+    for m in [*sizes, 25600]:
         qm, z, x = _solve_fixed_mesh(params, m, z0=z, x0=x)
         out.append(qm)
     ref = out[-1]

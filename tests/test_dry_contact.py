@@ -79,7 +79,7 @@ def reference_patches(c, alpha, beta, phase, n=400_001):
 
     ends = [brentq(f, x[i], x[i + 1], xtol=1e-16, rtol=8.9e-16) for i in idx]
     assert len(ends) % 2 == 0
-    return list(zip(ends[0::2], ends[1::2])), x[1] - x[0]
+    return list(zip(ends[0::2], ends[1::2], strict=False)), x[1] - x[0]
 
 
 def assert_patches_are_exact(r):
@@ -157,7 +157,7 @@ def test_patches_match_independent_reference(alpha, beta, phase):
     assert abs(load - LOAD) <= 1e-12, f"quad load off 4/3 by {load - LOAD:.2e}"
 
 
-@pytest.mark.parametrize("alpha, beta, phase", GENERIC + [(0.005, 100.0, 0.0)])
+@pytest.mark.parametrize("alpha, beta, phase", [*GENERIC, (0.005, 100.0, 0.0)])
 def test_patch_ends_are_roots(alpha, beta, phase):
     assert_patches_are_exact(dry_contact(alpha, beta, phase))
 

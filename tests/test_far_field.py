@@ -8,14 +8,18 @@ oscillatory tails are checked by integrating p' = lam (h - h*)/h^3 with DOP853 f
 
 import math
 
-import numpy as np
 import pytest
 import sympy as sp
 from scipy.integrate import solve_ivp
 
 import numerics as n
-from numerics.far_field import (friction_tail, load_tail, pressure_drag_tail, pressure_tail,
-                                shear_tail)
+from numerics.far_field import (
+    friction_tail,
+    load_tail,
+    pressure_drag_tail,
+    pressure_tail,
+    shear_tail,
+)
 
 
 def test_pressure_series_matches_sympy():

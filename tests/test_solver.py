@@ -4,12 +4,11 @@ import math
 
 import numpy as np
 import pytest
+from flux_check import flux_defect
+from reference_problems import PANEL
 
 import numerics as n
 from numerics.full_solver import solve_newton
-
-from reference_problems import PANEL
-from flux_check import flux_defect
 
 
 @pytest.mark.parametrize("name", list(PANEL))
