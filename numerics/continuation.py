@@ -20,11 +20,10 @@ import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from . import mesh as meshing
 from .errors import ConvergenceError
-from .hermite_simpson import BANDS, make_mesh, min_film, residual_and_jacobian, unpack
+from .hermite_simpson import make_mesh, min_film, residual_and_jacobian, solve_linear, unpack
 from .newton import newton
 from .params import Params
 
@@ -100,9 +99,8 @@ def _dr_ds(m, z, params, which, r0):
 
 def tangent(m, z, params: Params, which: str):
     """dz/ds from J dz/ds = -dr/ds."""
-    r0, ab = residual_and_jacobian(m, z, params)
-    return solve_banded(BANDS, ab, -_dr_ds(m, z, params, which, r0), overwrite_ab=True,
-                        check_finite=False)
+    r0, J = residual_and_jacobian(m, z, params)
+    return solve_linear(J, -_dr_ds(m, z, params, which, r0))
 
 
 def natural_continuation(m, z, params: Params, target: float, which: str, ctx: Context):
@@ -146,13 +144,13 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
 
 
 def _weights(z):
-    p, c, H, _ = unpack(z)
+    p, _, H, _ = unpack(z)
     n = p.size
-    w = np.zeros((n, 4))
-    w[:, 0] = 1.0 / (min(n, ARC_P_NODES) * max(np.abs(p).max(), 1e-300) ** 2)
-    w[0, 1] = 1.0 / max(1.0, abs(c[0])) ** 2
-    w[0, 2] = 1.0 / max(abs(H[0]), 1e-300) ** 2
-    return w.ravel()
+    w = np.zeros(z.size)
+    w[0:-1:2] = 1.0 / (min(n, ARC_P_NODES) * max(np.abs(p).max(), 1e-300) ** 2)
+    w[1] = 1.0 / max(abs(H[0]), 1e-300) ** 2
+    w[-1] = 1.0 / max(1.0, abs(z[-1])) ** 2
+    return w
 
 
 def _unit_tangent(m, z, params, which, w, orient):
@@ -221,9 +219,9 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
 
         def orient(a, b, old=(old_tz, old_ts), w=w):
             # compare only the scalar directions (c, h*, s): meshes may differ
-            ca, Ha = unpack(a)[1][0], unpack(a)[2][0]
-            co, Ho = unpack(old[0])[1][0], unpack(old[0])[2][0]
-            return w[1] * ca * co + w[2] * Ha * Ho + b * old[1]
+            ca, Ha = a[-1], a[1]
+            co, Ho = old[0][-1], old[0][1]
+            return w[-1] * ca * co + w[1] * Ha * Ho + b * old[1]
 
         z, s, params = z1, s1, p1
         tz, ts = _unit_tangent(m, z, params, which, w, orient)
@@ -245,12 +243,11 @@ def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, t
         mm = make_mesh(m.x, pp)
         if not min_film(mm, z, pp.lam) > 0.0:
             raise ConvergenceError("h <= 0 in arclength corrector", params=pp.to_dict(), stage=stage)
-        r, ab = residual_and_jacobian(mm, z, pp)
+        r, J = residual_and_jacobian(mm, z, pp)
         rs = _dr_ds(mm, z, pp, which, r)
         g = float(np.dot(w * tz, z - z_p) + ts * (s - s_p))
         try:
-            ab_sol = solve_banded(BANDS, ab, np.column_stack([-r, -rs]), overwrite_ab=True,
-                                  check_finite=False)
+            ab_sol = solve_linear(J, np.column_stack([-r, -rs]))
         except (np.linalg.LinAlgError, ValueError):
             raise ConvergenceError("singular Jacobian in arclength corrector", params=pp.to_dict(),
                                    stage=stage) from None

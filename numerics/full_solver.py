@@ -54,8 +54,7 @@ def _rigid_start(params: Params, x_hat: float):
     x = X * np.sinh(5.0 * s) / math.sinh(5.0)
     Xs = x / w
     p = (lam * ac**-1.5 / 6.0) * (-2.0 * Xs / (1.0 + Xs**2) ** 2)
-    lc = np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(x))])
-    return x, pack(p, c, 4.0 * ac / 3.0, lc)
+    return x, pack(p, c, 4.0 * ac / 3.0)
 
 
 def _kappa(tol: float, n_guess: int = 2000) -> float:

@@ -2,47 +2,53 @@
 
 The first-order system on the truncated domain [x_0, x_n] is
 
-    p'   = F(x, p; c, h*) = lam (h - h*)/h^3,   h = p + g(x) - c,
-    c'   = 0,   h*' = 0,
-    Lam' = p                       (cumulative load),
+    p'  = F(x, p; c, h*) = lam (h - h*)/h^3,   h = p + g(x) - c,   h*' = 0,
 
-with separated boundary conditions
+with boundary conditions p(x_0) = T(x_0; c, h*), p(x_n) = T(x_n; c, h*) and the load
 
-    p(x_0) = T(x_0; c, h*),   Lam(x_0) = 0,
-    p(x_n) = T(x_n; c, h*),   Lam(x_n) + W_tail(c, h*) = 4/3,
+    sum_i Q_i + W_tail(c, h*) = 4/3,
 
 where T and W_tail are the far-field series of :mod:`numerics.far_field`. On each
 interval [x_i, x_{i+1}] of width d_i the Hermite-Simpson equations are
 
     p_m  = (p_i + p_{i+1})/2 + d_i (F_i - F_{i+1})/8,
     p_{i+1} - p_i = d_i (F_i + 4 F_m + F_{i+1})/6,
-    Lam_{i+1} - Lam_i = d_i (p_i + p_{i+1})/2 + d_i^2 (F_i - F_{i+1})/12,
+    Q_i  = d_i (p_i + p_{i+1})/2 + d_i^2 (F_i - F_{i+1})/12,
 
-(the last is the exact integral of the cubic Hermite interpolant of p). The unknowns are
-ordered node by node, z = [p_0, c_0, h*_0, Lam_0, p_1, ...], so the Jacobian is banded
-with 5 sub- and 2 super-diagonals::
+(Q_i is the exact integral of the cubic Hermite interpolant of p). The unknowns are
+z = [p_0, h*_0, p_1, h*_1, ..., p_n, h*_n, c]: h* is carried node by node (h*_{i+1} = h*_i)
+so that the fixed-c core is tridiagonal, and c borders it. The Jacobian is
 
-    row  0 (BC p)  : x x x . | . . . .
-    row  1 (BC Lam): . . . x | . . . .
-    rows 2-5 (i=0) : x x x . | x . . .      E1  (p equation)
-                     . x . . | . x . .      c_1 - c_0
-                     . . x . | . . x .      h*_1 - h*_0
-                     x x x x | x . . x      E4  (load)
+    [ A  b ]     A: (2n+2) x (2n+2), one sub- and one super-diagonal,
+    [ l  d ]     b = dr/dc (column), l = d(load)/d(p, h*) (row), d = d(load)/dc,
+
+with core rows [BC left, (HS_0, h*_1 - h*_0), ..., (HS_{n-1}, h*_n - h*_{n-1}), BC right]::
+
+    BC_L : x x . . . .
+    HS_0 : x x x . . .        (p_0, h*_0, p_1)
+    copy : . x . x . .        (h*_0, h*_1)
+    HS_1 : . . x x x .
     ...
-so one Newton step costs O(n) (LAPACK gbsv through scipy.linalg.solve_banded).
+    BC_R : . . . . x x
+
+A bordered solve (two tridiagonal back-substitutions with LAPACK's banded LU and partial
+pivoting, plus a scalar Schur complement) costs O(n) per Newton step.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+from scipy.linalg import solve_banded
 
 from .far_field import load_tail, pressure_tail
 from .params import Params
 
-__all__ = ["BANDS", "LOAD", "Mesh", "make_mesh", "pack", "residual_and_jacobian", "unpack"]
+__all__ = ["Mesh", "make_mesh", "residual_and_jacobian", "pack", "unpack", "Jacobian",
+           "solve_linear", "LOAD", "flux_function", "interval_values", "min_film"]
 
 LOAD = 4.0 / 3.0
-BANDS = (5, 2)  # (lower, upper) bandwidths of the Jacobian
 
 
 class Mesh:
@@ -69,18 +75,66 @@ def make_mesh(x: np.ndarray, params: Params) -> Mesh:
     return Mesh(x, surface(x, params), surface(0.5 * (x[:-1] + x[1:]), params))
 
 
-def pack(p: np.ndarray, c: float, h_star: float, lam_cum: np.ndarray) -> np.ndarray:
-    z = np.empty((p.size, 4))
-    z[:, 0] = p
-    z[:, 1] = c
-    z[:, 2] = h_star
-    z[:, 3] = lam_cum
-    return z.ravel()
+def pack(p: np.ndarray, c: float, h_star, lam_cum=None) -> np.ndarray:
+    """z = [p_0, h*_0, ..., p_n, h*_n, c] (``lam_cum`` is accepted and ignored)."""
+    z = np.empty(2 * p.size + 1)
+    z[0:-1:2] = p
+    z[1:-1:2] = h_star
+    z[-1] = c
+    return z
 
 
 def unpack(z: np.ndarray):
-    z = z.reshape(-1, 4)
-    return z[:, 0], z[:, 1], z[:, 2], z[:, 3]
+    """(p, c, h*, None): p and h* per node; c broadcast to the nodes (a read-only view)."""
+    p = z[0:-1:2]
+    H = z[1:-1:2]
+    c = np.broadcast_to(z[-1], p.shape)
+    return p, c, H, None
+
+
+@dataclass(frozen=True)
+class Jacobian:
+    """Bordered Jacobian: banded core ``ab`` (scipy storage, bands (1, 1)), border column
+    ``b`` (dr_core/dc), row ``l`` (d load/d core) and corner ``d`` (d load/dc)."""
+
+    ab: np.ndarray
+    b: np.ndarray
+    l: np.ndarray
+    d: float
+
+    def to_dense(self) -> np.ndarray:
+        n = self.b.size
+        J = np.zeros((n + 1, n + 1))
+        for k, off in enumerate((1, 0, -1)):  # ab[u + i - j, j] = A[i, j], u = 1
+            if off >= 0:
+                idx = np.arange(n - off)
+                J[idx, idx + off] = self.ab[k, off:]
+            else:
+                idx = np.arange(n + off)
+                J[idx - off, idx] = self.ab[k, : n + off]
+        J[:n, n] = self.b
+        J[n, :n] = self.l
+        J[n, n] = self.d
+        return J
+
+
+def solve_linear(J: Jacobian, rhs: np.ndarray) -> np.ndarray:
+    """Solve J x = rhs (rhs shape (N,) or (N, m)) by block elimination on the border c.
+
+    A [U V] = [rhs_core, b];  S = d - l.V;  x_c = (rhs_c - l.U)/S;  x_core = U - V x_c.
+    Raises numpy.linalg.LinAlgError when the core or the Schur complement is singular.
+    """
+    one = rhs.ndim == 1
+    R = rhs[:, None] if one else rhs
+    core = np.column_stack([R[:-1], J.b])
+    Y = solve_banded((1, 1), J.ab, core, check_finite=False)
+    U, V = Y[:, :-1], Y[:, -1]
+    S = J.d - J.l @ V
+    if not np.isfinite(S) or S == 0.0:
+        raise np.linalg.LinAlgError("singular Schur complement in the bordered solve")
+    xc = (R[-1] - J.l @ U) / S
+    X = np.vstack([U - np.outer(V, xc), xc[None, :]])
+    return X[:, 0] if one else X
 
 
 def flux_function(h, H, lam):
@@ -116,57 +170,48 @@ def interval_values(mesh: Mesh, p, c, H, lam):
 
 
 def min_film(mesh: Mesh, z: np.ndarray, lam: float) -> float:
-    """Smallest film thickness over nodes and Hermite midpoints (inf-safe)."""
+    """Smallest film thickness over nodes and Hermite midpoints."""
     p, c, H, _ = unpack(z)
-    cl = c[:-1]
-    hL = p[:-1] + mesh.g[:-1] - cl
-    hR = p[1:] + mesh.g[1:] - cl
+    cc = z[-1]
+    hL = p[:-1] + mesh.g[:-1] - cc
+    hR = p[1:] + mesh.g[1:] - cc
     hmin = min(hL.min(), hR.min())
     if not hmin > 0.0:
         return hmin
     FL = flux_function(hL, H[:-1], lam)[0]
     FR = flux_function(hR, H[:-1], lam)[0]
     pm = 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 8.0
-    return min(hmin, (pm + mesh.gm - cl).min())
-
-
-def residual(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
-    return residual_and_jacobian(mesh, z, params, jacobian=False)[0]
+    return min(hmin, (pm + mesh.gm - cc).min())
 
 
 def residual_and_jacobian(mesh: Mesh, z: np.ndarray, params: Params, jacobian: bool = True):
-    """Residual r(z), shape (4(n+1),), and the banded Jacobian, shape (8, 4(n+1)).
-
-    The banded storage is scipy's: ab[u + i - j, j] = J[i, j] with (l, u) = BANDS.
-    """
+    """Residual r(z), shape (2n+3,) ordered like z (core rows, then the load), and the
+    bordered :class:`Jacobian` (None when ``jacobian`` is False)."""
     lam = params.lam
-    p, c, H, Lc = unpack(z)
+    p, c, H, _ = unpack(z)
+    cc = z[-1]
     nn = p.size
     n = nn - 1
     d = mesh.d
     v = interval_values(mesh, p, c, H, lam)
     FL, FR, Fm = v["FL"], v["FR"], v["Fm"]
 
-    r = np.empty(4 * nn)
+    r = np.empty(2 * nn + 1)
     x0, xn = mesh.x[0], mesh.x[-1]
-    T0, T0c, T0h = pressure_tail(x0, c[0], H[0], params)
-    Tn, Tnc, Tnh = pressure_tail(xn, c[-1], H[-1], params)
-    W, Wc, Wh = load_tail(x0, xn, c[-1], H[-1], params)
+    T0, T0c, T0h = pressure_tail(x0, cc, H[0], params)
+    Tn, Tnc, Tnh = pressure_tail(xn, cc, H[-1], params)
+    W, Wc, Wh = load_tail(x0, xn, cc, H[-1], params)
+    Q = d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0
     r[0] = p[0] - T0
-    r[1] = Lc[0]
-    ri = r[2 : 2 + 4 * n].reshape(n, 4)
-    ri[:, 0] = p[1:] - p[:-1] - d * (FL + 4.0 * Fm + FR) / 6.0
-    ri[:, 1] = c[1:] - c[:-1]
-    ri[:, 2] = H[1:] - H[:-1]
-    ri[:, 3] = Lc[1:] - Lc[:-1] - (d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0)
-    r[4 * n + 2] = p[-1] - Tn
-    r[4 * n + 3] = Lc[-1] + W - LOAD
+    r[1:2 * n + 1:2] = p[1:] - p[:-1] - d * (FL + 4.0 * Fm + FR) / 6.0
+    r[2:2 * n + 2:2] = H[1:] - H[:-1]
+    r[2 * n + 1] = p[-1] - Tn
+    r[-1] = Q.sum() + W - LOAD
     if not jacobian:
         return r, None
 
     FhL, FhR, Fhm = v["FhL"], v["FhR"], v["Fhm"]
     FHL, FHR, FHm = v["FHL"], v["FHR"], v["FHm"]
-    # midpoint pressure derivatives
     pm_pi = 0.5 + d * FhL / 8.0
     pm_pj = 0.5 - d * FhR / 8.0
     pm_c = d * (-FhL + FhR) / 8.0
@@ -180,42 +225,33 @@ def residual_and_jacobian(mesh: Mesh, z: np.ndarray, params: Params, jacobian: b
     E1_c = -d * (-FhL + 4.0 * Fm_c - FhR) / 6.0
     E1_H = -d * (FHL + 4.0 * Fm_H + FHR) / 6.0
     d2 = d * d / 12.0
-    E4_pi = -(0.5 * d + d2 * FhL)
-    E4_pj = -(0.5 * d - d2 * FhR)
-    E4_c = -d2 * (-FhL + FhR)
-    E4_H = -d2 * (FHL - FHR)
+    Q_pi = 0.5 * d + d2 * FhL
+    Q_pj = 0.5 * d - d2 * FhR
+    Q_c = d2 * (-FhL + FhR)
+    Q_H = d2 * (FHL - FHR)
 
-    lo, up = BANDS
-    N = 4 * nn
-    ab = np.zeros((lo + up + 1, N))
+    N = 2 * nn
+    ab = np.zeros((3, N))  # ab[1 + i - j, j] = A[i, j]
 
     def put(rows, cols, vals):
-        ab[up + rows - cols, cols] = vals
+        ab[1 + rows - cols, cols] = vals
 
     i = np.arange(n)
-    base = 4 * i
-    rE1 = 2 + base
-    rc = rE1 + 1
-    rH = rE1 + 2
-    rE4 = rE1 + 3
-    put(rE1, base, E1_pi)
-    put(rE1, base + 1, E1_c)
-    put(rE1, base + 2, E1_H)
-    put(rE1, base + 4, E1_pj)
-    put(rc, base + 1, -1.0)
-    put(rc, base + 5, 1.0)
-    put(rH, base + 2, -1.0)
-    put(rH, base + 6, 1.0)
-    put(rE4, base, E4_pi)
-    put(rE4, base + 1, E4_c)
-    put(rE4, base + 2, E4_H)
-    put(rE4, base + 3, -1.0)
-    put(rE4, base + 4, E4_pj)
-    put(rE4, base + 7, 1.0)
-    # boundary rows
-    put(np.array([0, 0, 0, 1]), np.array([0, 1, 2, 3]), np.array([1.0, -T0c, -T0h, 1.0]))
-    rn = 4 * n
-    put(np.array([rn + 2] * 3 + [rn + 3] * 3),
-        np.array([rn, rn + 1, rn + 2, rn + 3, rn + 1, rn + 2]),
-        np.array([1.0, -Tnc, -Tnh, 1.0, Wc, Wh]))
-    return r, ab
+    rHS, rcp = 1 + 2 * i, 2 + 2 * i
+    put(rHS, 2 * i, E1_pi)
+    put(rHS, 2 * i + 1, E1_H)
+    put(rHS, 2 * i + 2, E1_pj)
+    put(rcp, 2 * i + 1, -1.0)
+    put(rcp, 2 * i + 3, 1.0)
+    put(np.array([0, 0]), np.array([0, 1]), np.array([1.0, -T0h]))
+    put(np.array([N - 1, N - 1]), np.array([N - 2, N - 1]), np.array([1.0, -Tnh]))
+    b = np.zeros(N)
+    b[0] = -T0c
+    b[1:2 * n + 1:2] = E1_c
+    b[N - 1] = -Tnc
+    l = np.zeros(N)
+    l[0:-2:2] += Q_pi
+    l[2::2] += Q_pj
+    l[1:-2:2] += Q_H
+    l[N - 1] += Wh
+    return r, Jacobian(ab=ab, b=b, l=l, d=float(Q_c.sum() + Wc))

@@ -135,7 +135,7 @@ def interpolate_solution(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.nd
     accuracy of the discretisation; where that would make the film thinner than half of
     a positivity-preserving interpolant of h (piecewise linear in log h through nodes and
     Hermite midpoints), the latter is used instead, so the guess always has h > 0.
-    c and h* are carried over; the cumulative load is recomputed."""
+    c and h* are carried over."""
     from .hermite_simpson import flux_function, pack
 
     p, c, H, _ = unpack(z)
@@ -155,8 +155,7 @@ def interpolate_solution(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.nd
     h_log = np.exp(np.interp(x_new, y, np.log(P + surface_on(y, params) - cc)))
     bad = ~(h_herm > 0.5 * h_log)
     p_new[bad] = h_log[bad] - g_new[bad] + cc
-    lam_cum = np.concatenate([[0.0], np.cumsum(0.5 * (p_new[1:] + p_new[:-1]) * np.diff(x_new))])
-    return pack(p_new, cc, HH, lam_cum)
+    return pack(p_new, cc, HH)
 
 
 def surface_on(x, params):

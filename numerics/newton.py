@@ -1,6 +1,6 @@
 """Damped Newton iteration on the banded Hermite-Simpson system.
 
-Each step solves J dz = -r with LAPACK's banded LU (O(n)), then cuts the step so that
+Each step solves J dz = -r by the bordered banded solve (O(n)), then cuts the step so that
 the film stays positive (h > 0 at nodes and Hermite midpoints) and the residual
 decreases (backtracking). Convergence is declared on the scaled Newton step.
 """
@@ -10,10 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from .errors import ConvergenceError
-from .hermite_simpson import BANDS, Mesh, min_film, residual_and_jacobian, unpack
+from .hermite_simpson import Mesh, min_film, residual_and_jacobian, solve_linear, unpack
 from .params import Params
 
 __all__ = ["NewtonResult", "newton"]
@@ -28,11 +27,11 @@ class NewtonResult:
 
 
 def _scaled_step(dz: np.ndarray, z: np.ndarray) -> float:
-    dp, dc, dH, dL = unpack(dz)
-    p, c, H, _ = unpack(z)
+    dp, _, dH, _ = unpack(dz)
+    p, _, H, _ = unpack(z)
     sp = max(np.abs(p).max(), 1e-300)
-    return max(np.abs(dp).max() / sp, abs(dc[0]) / max(1.0, abs(c[0])),
-               abs(dH[0]) / max(abs(H[0]), 1e-300), np.abs(dL).max())
+    return max(np.abs(dp).max() / sp, abs(dz[-1]) / max(1.0, abs(z[-1])),
+               np.abs(dH).max() / max(abs(H[0]), 1e-300))
 
 
 def newton(mesh: Mesh, z0: np.ndarray, params: Params, *, step_tol: float = 1e-11,
@@ -42,12 +41,12 @@ def newton(mesh: Mesh, z0: np.ndarray, params: Params, *, step_tol: float = 1e-1
     lam = params.lam
     if not min_film(mesh, z, lam) > 0.0:
         raise ConvergenceError("initial guess has h <= 0", params=params.to_dict(), stage=stage)
-    r, ab = residual_and_jacobian(mesh, z, params)
+    r, J = residual_and_jacobian(mesh, z, params)
     rnorm = np.abs(r).max()
     step = np.inf
     for it in range(1, max_iter + 1):
         try:
-            dz = solve_banded(BANDS, ab, -r, overwrite_ab=True, check_finite=False)
+            dz = solve_linear(J, -r)
         except (np.linalg.LinAlgError, ValueError) as exc:
             raise ConvergenceError(f"singular Jacobian ({exc})", residual=rnorm, iterations=it,
                                    params=params.to_dict(), stage=stage) from None
@@ -58,7 +57,7 @@ def newton(mesh: Mesh, z0: np.ndarray, params: Params, *, step_tol: float = 1e-1
         full = _scaled_step(dz, z)
         if full < 1e3 * step_tol:  # at rounding level the residual need not decrease
             z = z + dz
-            r, ab = residual_and_jacobian(mesh, z, params)
+            r, J = residual_and_jacobian(mesh, z, params)
             rnorm = np.abs(r).max()
             if full < step_tol or it == max_iter:
                 return NewtonResult(z=z, iterations=it, residual=rnorm, step=full)
@@ -79,7 +78,7 @@ def newton(mesh: Mesh, z0: np.ndarray, params: Params, *, step_tol: float = 1e-1
                                        iterations=it, params=params.to_dict(), stage=stage)
         step = t * _scaled_step(dz, z)
         z = z_try
-        r, ab = residual_and_jacobian(mesh, z, params)
+        r, J = residual_and_jacobian(mesh, z, params)
         rnorm = np.abs(r).max()
         if t == 1.0 and step < step_tol:
             return NewtonResult(z=z, iterations=it, residual=rnorm, step=step)

@@ -8,17 +8,8 @@ import pytest
 
 import numerics as n
 from numerics.forces import forces
-from numerics.hermite_simpson import BANDS, make_mesh, pack, residual_and_jacobian, unpack
+from numerics.hermite_simpson import make_mesh, pack, residual_and_jacobian, solve_linear, unpack
 from numerics.newton import newton
-
-
-def _dense(ab, size):
-    lo, up = BANDS
-    J = np.zeros((size, size))
-    for j in range(size):
-        for i in range(max(0, j - up), min(size, j + lo + 1)):
-            J[i, j] = ab[up + i - j, j]
-    return J
 
 
 @pytest.mark.parametrize("lam, alpha, beta, phase", [(0.7, 0.3, 1.3, 0.4), (50.0, 0.1, 0.0, 0.0),
@@ -32,9 +23,9 @@ def test_jacobian_matches_finite_differences(lam, alpha, beta, phase):
     p = 0.5 * np.exp(-x * x) + 0.01 * rng.standard_normal(x.size)
     # keep h > 0 for the random state (the residual is only defined there)
     p = np.maximum(p, -(mesh.g - c) + 0.2)
-    z = pack(p, c, 1.7, np.cumsum(p) * 0.3)
-    _, ab = residual_and_jacobian(mesh, z, params)
-    J = _dense(ab, z.size)
+    z = pack(p, c, 1.7)
+    _, jac = residual_and_jacobian(mesh, z, params)
+    J = jac.to_dense()
     Jfd = np.zeros_like(J)
     for j in range(z.size):
         e = 1e-6 * max(1.0, abs(z[j]))
@@ -45,6 +36,12 @@ def test_jacobian_matches_finite_differences(lam, alpha, beta, phase):
     err = np.abs(J - Jfd).max() / np.abs(Jfd).max()
     # central differences with step 1e-6: truncation ~1e-12 x third derivatives, rounding ~1e-10
     assert err < 1e-7, f"Jacobian differs from central differences by {err:.2e} (relative)"
+    # the bordered banded solve inverts the same matrix, backward stably: the residual is
+    # at rounding level relative to |J| |x| (measured <= 5e-16 on these cases)
+    rhs = rng.standard_normal(z.size)
+    x = solve_linear(jac, rhs)
+    backward = np.abs(J @ x - rhs).max() / (np.abs(J).max() * np.abs(x).max())
+    assert backward < 1e-13, f"backward error {backward:.1e}"
 
 
 def _solve_fixed_mesh(params, n_int, X=30.0, z0=None, x0=None):
@@ -54,11 +51,11 @@ def _solve_fixed_mesh(params, n_int, X=30.0, z0=None, x0=None):
     if z0 is None:
         ref = n.solve(params, tol=1e-6)
         p = np.interp(x, ref.x, ref.p)
-        z0 = pack(p, ref.c, ref.h_star, np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(x))]))
+        z0 = pack(p, ref.c, ref.h_star)
     else:
         p = np.interp(x, x0, unpack(z0)[0])
         _, c, H, _ = unpack(z0)
-        z0 = pack(p, c[0], H[0], np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(x))]))
+        z0 = pack(p, c[0], H[0])
     res = newton(mesh, z0, params, step_tol=1e-13)
     _, c, H, _ = unpack(res.z)
     return np.array([c[0], H[0], forces(mesh, res.z, params).mu]), res.z, x
