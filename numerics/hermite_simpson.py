@@ -31,8 +31,8 @@ with core rows [BC left, (HS_0, h*_1 - h*_0), ..., (HS_{n-1}, h*_n - h*_{n-1}), 
     ...
     BC_R : . . . . x x
 
-A bordered solve (two tridiagonal back-substitutions with LAPACK's banded LU and partial
-pivoting, plus a scalar Schur complement) costs O(n) per Newton step.
+A bordered solve (one tridiagonal LU with partial pivoting, LAPACK dgtsv, for two
+right-hand sides, plus a scalar Schur complement) costs O(n) per Newton step.
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import solve_banded
+from scipy.linalg.lapack import dgtsv
 
 from .far_field import load_tail, pressure_tail
 from .params import Params
@@ -94,10 +94,12 @@ def unpack(z: np.ndarray):
 
 @dataclass(frozen=True)
 class Jacobian:
-    """Bordered Jacobian: banded core ``ab`` (scipy storage, bands (1, 1)), border column
-    ``b`` (dr_core/dc), row ``l`` (d load/d core) and corner ``d`` (d load/dc)."""
+    """Bordered Jacobian: tridiagonal core (sub-, main and super-diagonals ``dl``, ``dd``,
+    ``du``), border column ``b`` (dr_core/dc), row ``l`` (d load/d core), corner ``d``."""
 
-    ab: np.ndarray
+    dl: np.ndarray
+    dd: np.ndarray
+    du: np.ndarray
     b: np.ndarray
     l: np.ndarray
     d: float
@@ -105,13 +107,10 @@ class Jacobian:
     def to_dense(self) -> np.ndarray:
         n = self.b.size
         J = np.zeros((n + 1, n + 1))
-        for k, off in enumerate((1, 0, -1)):  # ab[u + i - j, j] = A[i, j], u = 1
-            if off >= 0:
-                idx = np.arange(n - off)
-                J[idx, idx + off] = self.ab[k, off:]
-            else:
-                idx = np.arange(n + off)
-                J[idx - off, idx] = self.ab[k, : n + off]
+        idx = np.arange(n)
+        J[idx, idx] = self.dd
+        J[idx[1:], idx[:-1]] = self.dl
+        J[idx[:-1], idx[1:]] = self.du
         J[:n, n] = self.b
         J[n, :n] = self.l
         J[n, n] = self.d
@@ -121,19 +120,27 @@ class Jacobian:
 def solve_linear(J: Jacobian, rhs: np.ndarray) -> np.ndarray:
     """Solve J x = rhs (rhs shape (N,) or (N, m)) by block elimination on the border c.
 
-    A [U V] = [rhs_core, b];  S = d - l.V;  x_c = (rhs_c - l.U)/S;  x_core = U - V x_c.
+    A [U V] = [rhs_core, b] (LAPACK dgtsv: tridiagonal LU with partial pivoting);
+    S = d - l.V;  x_c = (rhs_c - l.U)/S;  x_core = U - V x_c.
     Raises numpy.linalg.LinAlgError when the core or the Schur complement is singular.
     """
     one = rhs.ndim == 1
     R = rhs[:, None] if one else rhs
-    core = np.column_stack([R[:-1], J.b])
-    Y = solve_banded((1, 1), J.ab, core, check_finite=False)
-    U, V = Y[:, :-1], Y[:, -1]
+    m = R.shape[1]
+    core = np.empty((J.b.size, m + 1))
+    core[:, :m] = R[:-1]
+    core[:, m] = J.b
+    *_, Y, info = dgtsv(J.dl, J.dd, J.du, core, overwrite_b=1)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"singular tridiagonal core (dgtsv info {info})")
+    V = Y[:, m]
     S = J.d - J.l @ V
     if not np.isfinite(S) or S == 0.0:
         raise np.linalg.LinAlgError("singular Schur complement in the bordered solve")
-    xc = (R[-1] - J.l @ U) / S
-    X = np.vstack([U - np.outer(V, xc), xc[None, :]])
+    xc = (R[-1] - J.l @ Y[:, :m]) / S
+    X = np.empty((J.b.size + 1, m))
+    np.subtract(Y[:, :m], np.outer(V, xc), out=X[:-1])
+    X[-1] = xc
     return X[:, 0] if one else X
 
 
@@ -231,20 +238,18 @@ def residual_and_jacobian(mesh: Mesh, z: np.ndarray, params: Params, jacobian: b
     Q_H = d2 * (FHL - FHR)
 
     N = 2 * nn
-    ab = np.zeros((3, N))  # ab[1 + i - j, j] = A[i, j]
-
-    def put(rows, cols, vals):
-        ab[1 + rows - cols, cols] = vals
-
-    i = np.arange(n)
-    rHS, rcp = 1 + 2 * i, 2 + 2 * i
-    put(rHS, 2 * i, E1_pi)
-    put(rHS, 2 * i + 1, E1_H)
-    put(rHS, 2 * i + 2, E1_pj)
-    put(rcp, 2 * i + 1, -1.0)
-    put(rcp, 2 * i + 3, 1.0)
-    put(np.array([0, 0]), np.array([0, 1]), np.array([1.0, -T0h]))
-    put(np.array([N - 1, N - 1]), np.array([N - 2, N - 1]), np.array([1.0, -Tnh]))
+    dd = np.zeros(N)
+    dd[0] = 1.0
+    dd[1:2 * n + 1:2] = E1_H
+    dd[N - 1] = -Tnh
+    dl = np.empty(N - 1)
+    dl[0:2 * n:2] = E1_pi
+    dl[1:2 * n:2] = -1.0
+    dl[N - 2] = 1.0
+    du = np.empty(N - 1)
+    du[0] = -T0h
+    du[1:2 * n:2] = E1_pj
+    du[2:2 * n + 1:2] = 1.0
     b = np.zeros(N)
     b[0] = -T0c
     b[1:2 * n + 1:2] = E1_c
@@ -254,4 +259,4 @@ def residual_and_jacobian(mesh: Mesh, z: np.ndarray, params: Params, jacobian: b
     l[2::2] += Q_pj
     l[1:-2:2] += Q_H
     l[N - 1] += Wh
-    return r, Jacobian(ab=ab, b=b, l=l, d=float(Q_c.sum() + Wc))
+    return r, Jacobian(dl=dl, dd=dd, du=du, b=b, l=l, d=float(Q_c.sum() + Wc))
