@@ -28,6 +28,10 @@ from .newton import newton
 from .params import Params
 
 ARC_P_NODES = 50  # p enters the arclength norm as an RMS over this many nodes
+ARC_MAX_STEP = 8.0  # largest pseudo-arclength step (weighted norm)
+ARC_REMESH_EVERY = 3  # remesh after every k-th accepted arclength step
+ARC_CORRECTOR_TOL = 1e-9  # the final solve at the target is the accurate one
+ARC_ESCAPE = 0.05  # leave arclength once this far past the stall (in s)
 
 __all__ = [
     "Context",
@@ -47,7 +51,7 @@ class Context:
     x_hat: float
     iterations: int = 0
     folds: list = field(default_factory=list)
-    max_iterations: int = 6000  # Newton iterations per solve before giving up
+    max_iterations: int = 12000  # Newton iterations per solve before giving up
 
     def check_budget(self, params: Params, stage: str):
         if self.iterations > self.max_iterations:
@@ -132,7 +136,7 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
             if failures >= 3 and abs(ds) < 0.05 * max(1.0, abs(s_end - s)):
                 # stalled (turning point or a sharp transition): walk past it by arclength
                 m, z, params = arclength_continuation(m, z, params, s_end, which, ctx,
-                                                      escape=0.05)
+                                                      escape=ARC_ESCAPE)
                 s = _s_of(params, which)
                 failures = 0
                 ds = 0.05 * math.copysign(1.0, s_end - s)
@@ -177,11 +181,12 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
     tz, ts = _unit_tangent(m, z, params, which, w, lambda a, b: direction * b)
     dsig = 0.05
     s_start = s
+    accepted = 0
     for _ in range(max_steps):
         ctx.check_budget(params, stage)
         z_p, s_p = z + dsig * tz, s + dsig * ts
         try:
-            z1, s1 = _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage)
+            z1, s1, n_corr = _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage)
         except ConvergenceError:
             dsig *= 0.5
             if dsig < 1e-6:
@@ -209,11 +214,13 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         p1 = _with_s(params, which, s1)
         if ts * direction < 0 or (s1 - s) * direction < 0:
             ctx.folds.append((name, math.exp(s) if which == "loglam" else s))
-        try:
-            m1, z1r = remesh(make_mesh(m.x, p1), z1, p1, ctx, stage)
-            m, z1 = m1, z1r
-        except ConvergenceError:
-            pass  # keep the old mesh near the fold, where the fixed-s problem is singular
+        accepted += 1
+        if accepted % ARC_REMESH_EVERY == 0:
+            try:
+                m1, z1r = remesh(make_mesh(m.x, p1), z1, p1, ctx, stage)
+                m, z1 = m1, z1r
+            except ConvergenceError:
+                pass  # keep the old mesh near the fold, where the fixed-s problem is singular
         old_tz, old_ts = tz, ts
         w = _weights(z1)
 
@@ -225,20 +232,24 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
 
         z, s, params = z1, s1, p1
         tz, ts = _unit_tangent(m, z, params, which, w, orient)
-        dsig = min(dsig * 1.6, 2.0)
+        if n_corr <= 4:
+            dsig = min(dsig * 1.6, ARC_MAX_STEP)
+        elif n_corr > 8:
+            dsig *= 0.7
         if escape is not None and (s - s_start) * direction > escape and ts * direction > 0.5:
             return m, z, params
-    lam_or_beta = [f for f in ctx.folds]
+    folds = ", ".join(f"{v:.6g}" for _, v in ctx.folds[-3:]) or "none"
     raise ConvergenceError(
-        f"the solution branch turns back (fold in {name} near "
-        f"{lam_or_beta[-1][1] if lam_or_beta else float('nan'):.6g}) and did not reach "
-        f"{name} = {math.exp(s_end) if which == 'loglam' else s_end:.6g} within {max_steps} steps",
+        f"arclength continuation did not reach {name} = "
+        f"{math.exp(s_end) if which == 'loglam' else s_end:.6g} within {max_steps} steps "
+        f"(last turning points passed near {name} = {folds})",
         iterations=ctx.iterations, params=params.to_dict(), stage=stage)
 
 
-def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, tol=1e-10):
+def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, tol=None):
+    tol = ARC_CORRECTOR_TOL if tol is None else tol
     z, s = z_p.copy(), s_p
-    for _it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):
         pp = _with_s(params, which, s)
         mm = make_mesh(m.x, pp)
         if not min_film(mm, z, pp.lam) > 0.0:
@@ -268,5 +279,5 @@ def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, t
         step = max(np.abs(unpack(dz)[0]).max() / max(np.abs(unpack(z)[0]).max(), 1e-300),
                    abs(dsv) / max(1.0, abs(s))) * t
         if t == 1.0 and step < tol:
-            return z, s
+            return z, s, it
     raise ConvergenceError("arclength corrector did not converge", params=params.to_dict(), stage=stage)
