@@ -104,7 +104,11 @@ def _dr_ds(m, z, params, which, r0):
 def tangent(m, z, params: Params, which: str):
     """dz/ds from J dz/ds = -dr/ds."""
     r0, J = residual_and_jacobian(m, z, params)
-    return solve_linear(J, -_dr_ds(m, z, params, which, r0))
+    try:
+        return solve_linear(J, -_dr_ds(m, z, params, which, r0))
+    except np.linalg.LinAlgError as exc:
+        raise ConvergenceError(f"singular Jacobian for the tangent ({exc})", params=params.to_dict(),
+                               stage=f"continuation in {which}") from None
 
 
 def natural_continuation(m, z, params: Params, target: float, which: str, ctx: Context):
