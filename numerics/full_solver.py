@@ -11,15 +11,17 @@ X = x_hat * sqrt(max(1, |c| + |beta|/2))).
 
 Strategy (no user guess needed):
 
-1. smooth start: for lam >= 5 the rigid small-deformation solution
+1. start at lam0 = max(lam, 5) from the rigid small-deformation solution
    p = (lam |c|^(-3/2)/6) P0(x/|c|^(1/2)), P0 = -2X/(1+X^2)^2, h* = 4|c|/3,
-   |c| = (pi lam^2/128)^(2/7) is within Newton's basin; for smaller lam, continuation in
-   log lam from lam = 5 downward;
-2. continuation in beta from 0 (pattern switched on gradually);
-   both continuations use a tangent predictor (dz/ds = -J^-1 dr/ds) and adaptive steps;
-3. refinement: remesh by equidistributing the error indicator (:mod:`numerics.mesh`),
-   re-solve, and estimate the error by Richardson against the every-other-node mesh;
-   shrink the spacing until the estimate is below tol/2.
+   |c| = (pi lam^2/128)^(2/7), which is inside Newton's basin there;
+2. switch the pattern on by continuation in beta at lam0, where it is weakest;
+3. continue down in log lam to the target with the pattern present;
+   both continuations use a tangent predictor (dz/ds = -J^-1 dr/ds), adaptive steps and,
+   where natural steps stall (turning points), pseudo-arclength
+   (:mod:`numerics.continuation`); the mesh is re-adapted after each step;
+4. refinement: remesh by equidistributing the error indicator (:mod:`numerics.mesh`),
+   re-solve, and estimate the error by Richardson against the every-other-node mesh
+   (|Q_n - Q_n/2|/15, 4th order); shrink the spacing until the estimate is below tol/2.
 """
 
 from __future__ import annotations

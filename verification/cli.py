@@ -26,7 +26,9 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    ap = _Parser(prog="softlube", description=__doc__.split("\n\n")[0])
+    ap = _Parser(prog="softlube", description="Lubricated sliding of soft, patterned surfaces. "
+                 "With no arguments: solve the paper's profile case (lam=0.5, alpha=0.1, beta=1). "
+                 "Exit codes: 0 ok, 2 invalid input, 3 no convergence.")
     sub = ap.add_subparsers(dest="command", parser_class=_Parser)
 
     s = sub.add_parser("solve", help="solve the full fixed-load problem")

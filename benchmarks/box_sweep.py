@@ -1,0 +1,74 @@
+"""Where the full solver converges, and what it costs: a sweep over the parameter box.
+
+    python benchmarks/box_sweep.py [--out results/box_sweep.jsonl] [--tol 1e-8] [--workers 1]
+
+lam in {1e-3, 1e-2, 0.05, 0.3, 3, 100, 1e4} x alpha in {0.02, 0.1, 1} x beta in
+{0.5, 2, 10} x phase in {0, 1}. Each case runs in a fresh worker process; each finished
+row is appended to the JSONL file at once (an interrupted sweep resumes, skipping rows
+already there). Prints the failures and the wall-time quantiles at the end.
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import itertools
+import json
+import os
+import time
+from pathlib import Path
+
+CASES = list(itertools.product([1e-3, 1e-2, 0.05, 0.3, 3.0, 100.0, 1e4], [0.02, 0.1, 1.0],
+                               [0.5, 2.0, 10.0], [0.0, 1.0]))
+
+
+def run_case(case, tol):
+    import numerics as n
+
+    lam, alpha, beta, phase = case
+    row = {"lam": lam, "alpha": alpha, "beta": beta, "phase": phase}
+    t0 = time.perf_counter()
+    try:
+        s = n.solve(n.Params(lam, alpha, beta, phase), tol=tol)
+        row.update(ok=True, c=s.c, h_star=s.h_star, mu=s.mu, error_estimate=s.error_estimate,
+                   nodes=s.nodes, iterations=s.iterations, wall_s=s.wall_s)
+    except n.ConvergenceError as exc:
+        row.update(ok=False, error=str(exc), wall_s=time.perf_counter() - t0)
+    return row
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default="results/box_sweep.jsonl")
+    ap.add_argument("--tol", type=float, default=1e-8)
+    ap.add_argument("--workers", type=int, default=1)
+    a = ap.parse_args(argv)
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    done = set()
+    if out.exists():
+        done = {tuple(json.loads(x)[k] for k in ("lam", "alpha", "beta", "phase"))
+                for x in out.read_text().splitlines() if x.strip()}
+    todo = [c for c in CASES if c not in done]
+    with cf.ProcessPoolExecutor(a.workers, max_tasks_per_child=1) as ex:
+        futs = [ex.submit(run_case, c, a.tol) for c in todo]
+        for f in cf.as_completed(futs):
+            row = f.result()
+            with out.open("a") as fh:
+                fh.write(json.dumps(row) + "\n")
+                fh.flush()
+                os.fsync(fh.fileno())
+    rows = [json.loads(x) for x in out.read_text().splitlines() if x.strip()]
+    ok = sorted(r["wall_s"] for r in rows if r["ok"])
+    print(f"{len(ok)}/{len(rows)} converged")
+    for r in rows:
+        if not r["ok"]:
+            print(f"FAILED lam={r['lam']:g} alpha={r['alpha']:g} beta={r['beta']:g} "
+                  f"phase={r['phase']:g}: {r['error'][:160]}")
+    if ok:
+        q = [ok[int(f * (len(ok) - 1))] for f in (0.5, 0.9)]
+        print(f"wall_s: median {q[0]:.3f}, 90th percentile {q[1]:.2f}, max {ok[-1]:.2f}")
+
+
+if __name__ == "__main__":
+    main()
