@@ -52,12 +52,14 @@ class Context:
     iterations: int = 0
     folds: list = field(default_factory=list)
     max_iterations: int = 12000  # Newton iterations per solve before giving up
+    last_residual: float = float("nan")  # residual of the latest failed attempt
 
     def check_budget(self, params: Params, stage: str):
         if self.iterations > self.max_iterations:
             raise ConvergenceError(
                 f"iteration budget exhausted ({self.iterations} > {self.max_iterations} Newton "
-                "iterations)", iterations=self.iterations, params=params.to_dict(), stage=stage)
+                "iterations)", residual=self.last_residual, iterations=self.iterations,
+                params=params.to_dict(), stage=stage)
 
 
 def half_width(c: float, beta: float, x_hat: float) -> float:
@@ -134,7 +136,8 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
             res = newton(mnew, z_pred, pnew, max_iter=12, stage=stage)
             ctx.iterations += res.iterations
             m, z = remesh(mnew, res.z, pnew, ctx, stage)
-        except ConvergenceError:
+        except ConvergenceError as exc:
+            ctx.last_residual = exc.residual
             failures += 1
             ds *= 0.4
             if failures >= 3 and abs(ds) < 0.05 * max(1.0, abs(s_end - s)):
@@ -191,10 +194,13 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         z_p, s_p = z + dsig * tz, s + dsig * ts
         try:
             z1, s1, n_corr = _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage)
-        except ConvergenceError:
+        except ConvergenceError as exc:
+            ctx.last_residual = exc.residual
             dsig *= 0.5
             if dsig < 1e-6:
-                raise ConvergenceError(f"arclength continuation in {name} failed", iterations=ctx.iterations,
+                raise ConvergenceError(f"arclength continuation in {name} failed: no step "
+                                       "converges (a singular point of the branch?)",
+                                       residual=ctx.last_residual, iterations=ctx.iterations,
                                        params=params.to_dict(), stage=stage) from None
             continue
         if (s1 - s_end) * (s - s_end) <= 0.0:  # crossed the target: land on it
@@ -212,7 +218,7 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
             dsig *= 0.5  # could not land from this step: take a shorter one
             if dsig < 1e-6:
                 raise ConvergenceError(f"arclength continuation in {name} could not land on the "
-                                       "target", iterations=ctx.iterations, params=params.to_dict(),
+                                       "target", residual=ctx.last_residual, iterations=ctx.iterations, params=params.to_dict(),
                                        stage=stage)
             continue
         p1 = _with_s(params, which, s1)
@@ -247,7 +253,7 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         f"arclength continuation did not reach {name} = "
         f"{math.exp(s_end) if which == 'loglam' else s_end:.6g} within {max_steps} steps "
         f"(last turning points passed near {name} = {folds})",
-        iterations=ctx.iterations, params=params.to_dict(), stage=stage)
+        residual=ctx.last_residual, iterations=ctx.iterations, params=params.to_dict(), stage=stage)
 
 
 def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, tol=None):
@@ -284,4 +290,5 @@ def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, t
                    abs(dsv) / max(1.0, abs(s))) * t
         if t == 1.0 and step < tol:
             return z, s, it
-    raise ConvergenceError("arclength corrector did not converge", params=params.to_dict(), stage=stage)
+    raise ConvergenceError("arclength corrector did not converge", residual=float(np.abs(r).max()),
+                           iterations=max_iter, params=params.to_dict(), stage=stage)
