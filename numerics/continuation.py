@@ -28,10 +28,11 @@ from .newton import newton
 from .params import Params
 
 ARC_P_NODES = 50  # p enters the arclength norm as an RMS over this many nodes
-ARC_MAX_STEP = 8.0  # largest pseudo-arclength step (weighted norm)
+ARC_MAX_STEP = 50.0  # largest pseudo-arclength step (weighted norm)
 ARC_REMESH_EVERY = 3  # remesh after every k-th accepted arclength step
 ARC_CORRECTOR_TOL = 1e-9  # the final solve at the target is the accurate one
 ARC_ESCAPE = 0.05  # leave arclength once this far past the stall (in s)
+ARC_GROW_ITERS = 6  # grow the step after correctors this short, shrink after twice this
 
 __all__ = [
     "Context",
@@ -225,26 +226,28 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         if ts * direction < 0 or (s1 - s) * direction < 0:
             ctx.folds.append((name, math.exp(s) if which == "loglam" else s))
         accepted += 1
+        x_prev = m.x
         if accepted % ARC_REMESH_EVERY == 0:
             try:
                 m1, z1r = remesh(make_mesh(m.x, p1), z1, p1, ctx, stage)
                 m, z1 = m1, z1r
             except ConvergenceError:
                 pass  # keep the old mesh near the fold, where the fixed-s problem is singular
-        old_tz, old_ts = tz, ts
+        old_tz, old_ts, old_x = tz, ts, x_prev
         w = _weights(z1)
 
-        def orient(a, b, old=(old_tz, old_ts), w=w):
-            # compare only the scalar directions (c, h*, s): meshes may differ
-            ca, Ha = a[-1], a[1]
-            co, Ho = old[0][-1], old[0][1]
-            return w[-1] * ca * co + w[1] * Ha * Ho + b * old[1]
+        def orient(a, b, old=(old_tz, old_ts, old_x), w=w, x_new=m.x):
+            # <t_new, t_old>_w with the old tangent's p part carried to the new nodes
+            tz_old, ts_old, x_old = old
+            tp_old = np.interp(x_new, x_old, tz_old[0:-1:2])
+            dot = float(np.dot(w[0:-1:2] * a[0:-1:2], tp_old))
+            return dot + w[-1] * a[-1] * tz_old[-1] + w[1] * a[1] * tz_old[1] + b * ts_old
 
         z, s, params = z1, s1, p1
         tz, ts = _unit_tangent(m, z, params, which, w, orient)
-        if n_corr <= 4:
+        if n_corr <= ARC_GROW_ITERS:
             dsig = min(dsig * 1.6, ARC_MAX_STEP)
-        elif n_corr > 8:
+        elif n_corr > 2 * ARC_GROW_ITERS:
             dsig *= 0.7
         if escape is not None and (s - s_start) * direction > escape and ts * direction > 0.5:
             return m, z, params
