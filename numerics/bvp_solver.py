@@ -97,21 +97,26 @@ def _forces(sol, c, H, params: Params, pg):
         return pfun(t) + surface(t, params) - c
 
     wall = tri(lambda t: lam * (2 / (3 * hfun(t)) - H / (2 * hfun(t) ** 2))).sum()
-    shear = tri(lambda t: lam * (-1 / (3 * hfun(t)) + H / (2 * hfun(t) ** 2))).sum()
-    pres = tri(lambda t: -surface_slope(t, params) * pfun(t)).sum()
-    lift = tri(pfun).sum()
+    shear_i = tri(lambda t: lam * (-1 / (3 * hfun(t)) + H / (2 * hfun(t) ** 2)))
+    pres_i = tri(lambda t: -surface_slope(t, params) * pfun(t))
+    lift_i = tri(pfun)
     a, b = x[0], x[-1]
+    inf = 1e300  # a tail from the left end only: the right end pushed to infinity
+    left_drag = shear_tail(a, inf, c, H, params) + pressure_drag_tail(a, inf, c, H, params)
+    left_lift = load_tail(a, inf, c, H, params)[0]
+    cum_drag = left_drag + np.concatenate([[0.0], np.cumsum(shear_i + pres_i)])
+    cum_lift = left_lift + np.concatenate([[0.0], np.cumsum(lift_i)])
     wall += friction_tail(a, b, c, H, params)
-    shear += shear_tail(a, b, c, H, params)
-    pres += pressure_drag_tail(a, b, c, H, params)
-    lift += load_tail(a, b, c, H, params)[0]
-    return wall, shear, pres, lift
+    shear = shear_i.sum() + shear_tail(a, b, c, H, params)
+    pres = pres_i.sum() + pressure_drag_tail(a, b, c, H, params)
+    lift = lift_i.sum() + load_tail(a, b, c, H, params)[0]
+    return wall, shear, pres, lift, cum_drag, cum_lift
 
 
 def _scalars(res, params, pg):
     c, H = res.p
-    wall, shear, pres, lift = _forces(res, c, H, params, pg)
-    return c, H, 0.75 * wall, wall, shear, pres, lift
+    wall, shear, pres, lift, cum_drag, cum_lift = _forces(res, c, H, params, pg)
+    return c, H, 0.75 * wall, wall, shear, pres, lift, cum_drag, cum_lift
 
 
 def _run(params, refs, x, y, k, tol, max_nodes):
@@ -160,7 +165,7 @@ def solve_bvp_method(params: Params, tol: float = 1e-8, *, max_nodes: int = 300_
         raise ConvergenceError(f"solve_bvp did not reach tol={tol:g} (estimate {err:.2e})",
                                residual=err, iterations=iters, params=params.to_dict(),
                                stage="solve_bvp refinement")
-    c2, H2, mu2, wall, shear, pres, lift = q2
+    c2, H2, mu2, wall, shear, pres, lift, cum_drag, cum_lift = q2
     xs = res2.x
     ps = res2.y[0] + refs[0](xs)
     return Solution(
@@ -168,5 +173,6 @@ def solve_bvp_method(params: Params, tol: float = 1e-8, *, max_nodes: int = 300_
         c=float(c2), h_star=float(H2), mu=float(mu2), drag=float(wall), drag_shear=float(shear),
         drag_pressure=float(pres), load=float(lift), error_estimate=float(err),
         nodes=int(xs.size), iterations=iters, converged=True,
-        wall_s=time.perf_counter() - t0,
+        wall_s=time.perf_counter() - t0, cumulative_drag_values=cum_drag,
+        cumulative_lift_values=cum_lift,
     )

@@ -48,9 +48,9 @@ class Solution:
     params: Params
     model: str
     method: str
-    x: np.ndarray = field(repr=False)
-    p: np.ndarray = field(repr=False)
-    h: np.ndarray = field(repr=False)
+    x: np.ndarray = field(repr=False, compare=False)
+    p: np.ndarray = field(repr=False, compare=False)
+    h: np.ndarray = field(repr=False, compare=False)
     c: float
     h_star: float
     mu: float
@@ -63,8 +63,8 @@ class Solution:
     iterations: int
     converged: bool
     wall_s: float
-    cumulative_drag_values: np.ndarray = field(repr=False, default=None)
-    cumulative_lift_values: np.ndarray = field(repr=False, default=None)
+    cumulative_drag_values: np.ndarray | None = field(repr=False, compare=False, default=None)
+    cumulative_lift_values: np.ndarray | None = field(repr=False, compare=False, default=None)
 
     def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray]:
         """(x, D(x)) at the nodes, D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds: the

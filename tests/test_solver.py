@@ -75,6 +75,12 @@ def test_newton_agrees_with_bvp(panel_solutions, key):
         err = abs(va - vb) / max(abs(va), a.h_star)
         bound = 2 * (a.error_estimate + b.error_estimate) + 1e-11
         assert err < bound, f"{q}: newton {va!r} vs bvp {vb!r}: {err:.2e} > {bound:.2e}"
+    # cumulative forces at the last node: the truncation points agree to ~1e-9 relative (X is
+    # set from c on each method's own mesh), the integrand there is ~lam/X^2, so the gap is
+    # negligible; the cylinder-form parts are not error-controlled, hence 2e-7 (as above)
+    assert a.x[-1] == pytest.approx(b.x[-1], rel=1e-6)
+    assert abs(a.cumulative_drag()[1][-1] - b.cumulative_drag()[1][-1]) < 2e-7 * a.drag
+    assert abs(a.cumulative_lift()[1][-1] - b.cumulative_lift()[1][-1]) < 1e-8
 
 
 def test_small_lam_approaches_dry_contact():
