@@ -139,6 +139,7 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
             m, z = remesh(mnew, res.z, pnew, ctx, stage)
         except ConvergenceError as exc:
             ctx.last_residual = exc.residual
+            ctx.iterations += exc.iterations  # failed attempts count against the budget
             failures += 1
             ds *= 0.4
             if failures >= 3 and abs(ds) < 0.05 * max(1.0, abs(s_end - s)):
