@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 from hypothesis import settings
 
-settings.register_profile("ci", max_examples=15, deadline=None)
+# "ci" (the default) draws a fixed, derandomised sample so that the suite is reproducible;
+# "dev" (pytest --hypothesis-profile=dev) draws fresh random examples, more of them.
+settings.register_profile("ci", max_examples=15, deadline=None, derandomize=True)
 settings.register_profile("dev", max_examples=40, deadline=None)
 settings.load_profile("ci")
 
