@@ -1,9 +1,11 @@
 """Where the full solver converges, and what it costs: a sweep over the parameter box.
 
     python benchmarks/box_sweep.py [--out results/box_sweep.jsonl] [--tol 1e-8] [--workers 1]
+                                   [--random N --seed S]
 
-lam in {1e-3, 1e-2, 0.05, 0.3, 3, 100, 1e4} x alpha in {0.02, 0.1, 1} x beta in
-{0.5, 2, 10} x phase in {0, 1}. Each case runs in a fresh worker process; each finished
+Grid: lam in {1e-3, 1e-2, 0.05, 0.3, 3, 100, 1e4} x alpha in {0.02, 0.1, 1} x beta in
+{0.5, 2, 10} x phase in {0, 1}. With --random N: N points drawn uniformly in log10(lam) in
+[-3, 4], alpha in [0.02, 1], beta in [-10, 10], phase in [0, 2 pi) (numpy seed S). Each case runs in a fresh worker process; each finished
 row is appended to the JSONL file at once (an interrupted sweep resumes, skipping rows
 already there). Prints the failures and the wall-time quantiles at the end.
 """
@@ -14,12 +16,21 @@ import argparse
 import concurrent.futures as cf
 import itertools
 import json
+import math
 import os
 import time
 from pathlib import Path
 
 CASES = list(itertools.product([1e-3, 1e-2, 0.05, 0.3, 3.0, 100.0, 1e4], [0.02, 0.1, 1.0],
                                [0.5, 2.0, 10.0], [0.0, 1.0]))
+
+
+def _random_cases(n, seed):
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    return [(float(10 ** rng.uniform(-3, 4)), float(rng.uniform(0.02, 1)),
+             float(rng.uniform(-10, 10)), float(rng.uniform(0, 2 * math.pi))) for _ in range(n)]
 
 
 def run_case(case, tol):
@@ -42,14 +53,17 @@ def main(argv=None):
     ap.add_argument("--out", default="results/box_sweep.jsonl")
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--random", type=int, default=0, help="sample N random points instead")
+    ap.add_argument("--seed", type=int, default=42)
     a = ap.parse_args(argv)
+    cases = CASES if a.random == 0 else _random_cases(a.random, a.seed)
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     done = set()
     if out.exists():
         done = {tuple(json.loads(x)[k] for k in ("lam", "alpha", "beta", "phase"))
                 for x in out.read_text().splitlines() if x.strip()}
-    todo = [c for c in CASES if c not in done]
+    todo = [c for c in cases if c not in done]
     with cf.ProcessPoolExecutor(a.workers, max_tasks_per_child=1) as ex:
         futs = [ex.submit(run_case, c, a.tol) for c in todo]
         for f in cf.as_completed(futs):
