@@ -53,6 +53,7 @@ class Context:
     iterations: int = 0
     folds: list = field(default_factory=list)
     max_iterations: int = 12000  # Newton iterations per solve before giving up
+    path_step_tol: float = 1e-6  # Newton step tolerance on the way (the target is re-solved)
     last_residual: float = float("nan")  # residual of the latest failed attempt
 
     def check_budget(self, params: Params, stage: str):
@@ -68,14 +69,15 @@ def half_width(c: float, beta: float, x_hat: float) -> float:
     return x_hat * math.sqrt(max(1.0, abs(c) + 0.5 * abs(beta)))
 
 
-def solve_on(x, z_guess, params, ctx: Context, stage, max_iter=25, step_tol=1e-11):
+def solve_on(x, z_guess, params, ctx: Context, stage, max_iter=25, step_tol=None):
     m = make_mesh(x, params)
+    step_tol = ctx.path_step_tol if step_tol is None else step_tol
     res = newton(m, z_guess, params, max_iter=max_iter, stage=stage, step_tol=step_tol)
     ctx.iterations += res.iterations
     return m, res.z
 
 
-def remesh(m, z, params, ctx: Context, stage, kappa=None, step_tol=1e-11):
+def remesh(m, z, params, ctx: Context, stage, kappa=None, step_tol=None):
     """Adapt the mesh to the solution z, interpolate and re-solve at fixed params."""
     _, c, _, _ = unpack(z)
     X = half_width(c[0], params.beta, ctx.x_hat)
@@ -134,7 +136,7 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
             mnew = make_mesh(m.x, pnew)
             if not min_film(mnew, z_pred, pnew.lam) > 0.0:
                 z_pred = z
-            res = newton(mnew, z_pred, pnew, max_iter=12, stage=stage)
+            res = newton(mnew, z_pred, pnew, max_iter=12, stage=stage, step_tol=ctx.path_step_tol)
             ctx.iterations += res.iterations
             m, z = remesh(mnew, res.z, pnew, ctx, stage)
         except ConvergenceError as exc:
