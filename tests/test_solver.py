@@ -21,7 +21,7 @@ def test_panel_invariants(panel_solutions, name):
     assert s.error_estimate <= 0.5 * 1e-8
     # momentum balance over the film: cylinder-form parts equal the wall-form drag; the
     # parts are integrated on the same mesh without their own error control, measured
-    # |mismatch| <= 6.1e-8 relative on this panel at tol 1e-8
+    # |mismatch| <= 9.8e-8 relative on this panel at tol 1e-8
     assert abs(s.drag_shear + s.drag_pressure - s.drag) < 2e-7 * abs(s.drag)
     assert s.mu == pytest.approx(0.75 * s.drag, rel=1e-15)
     assert s.mu > 0
