@@ -38,14 +38,15 @@ def test_panel_invariants(panel_solutions, name):
 
 @pytest.mark.parametrize("name", list(PANEL))
 def test_constant_flux_between_nodes(panel_solutions, name):
-    # pointwise defect of the interpolant (O(d^4 p^(5))), measured <= 4.2e-4 at tol 1e-8
+    # pointwise defect of the interpolant (O(d^4 p^(5))), measured <= 3.6e-4 at tol 1e-8
     assert flux_defect(panel_solutions[name]) < 1e-3
 
 
 def test_flux_defect_shrinks_with_tol():
-    # smooth case: the whole mesh adapts. (With a pattern the far-field spacing is pinned
-    # by the 12-nodes-per-period floor, so the pointwise defect there stays ~1e-6 while
-    # the scalars still converge: measured 1.5e-6 at tol 1e-5 and 1.2e-6 at 1e-9.)
+    # smooth case: the whole mesh adapts (measured: 157x smaller from tol 1e-5 to 1e-9).
+    # With a pattern the far-field spacing is pinned by the pattern floor, so the pointwise
+    # defect there stays put while the scalars still converge (profile case: 9.80e-6 at
+    # both tol 1e-5 and 1e-9).
     params = n.Params(*PANEL["smooth_mid"])
     coarse = flux_defect(n.solve(params, tol=1e-5))
     fine = flux_defect(n.solve(params, tol=1e-9))
