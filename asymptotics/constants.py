@@ -15,6 +15,31 @@ from pathlib import Path
 
 import sympy as sp
 
+_LARGE_LAM_DESCRIPTIONS = {
+    "c_large_lam_prefactor": "|c| ~ K lam^(4/7), K = (L0/48)^(2/7)",
+    "c_large_lam_exponent": "exponent of lam in |c|",
+    "mu_large_lam_prefactor": "mu 2R/ell ~ K lam^(5/7), K = (D0/8)(48/L0)^(1/7)",
+    "mu_large_lam_exponent": "exponent of lam in mu 2R/ell",
+    "c_large_lam_beta2_relative": "|c| = |c|_0 (1 + k beta^2/|c|_0^2): k = L2/(14 L0)",
+    "mu_large_lam_beta2_relative": (
+        "mu = mu_0 (1 + k beta^2/|c|_0^2): k = D2/(4D0) - L2/(28L0)"),
+    "mu_large_lam_beta2_prefactor": "(mu - mu0) 2R/ell ~ K beta^2 lam^(-3/7)",
+    "mu_large_lam_beta2_exponent": "exponent of lam in (mu - mu0)",
+    "Lambda0_prefactor": "Lambda = K lam^(-3/7) on the smooth large-lam branch",
+    "c_large_lam_Lambda2_relative": "|c| = |c|_0 (1 + k Lambda0^2): k = (2/7) Llam2/L0",
+    "mu_large_lam_Lambda2_relative": (
+        "mu = mu_0 (1 + k Lambda0^2): k = Dlam2/D0 - Llam2/(7L0)"),
+}
+
+_DRY_DESCRIPTIONS = {
+    "dry_C_prefactor": "dry, beta >> 1, alpha -> 0: c + beta/2 = K beta^(1/4)",
+    "dry_C_exponent": "exponent of beta in c + beta/2",
+    "dry_C_correction": "next term: c + beta/2 = K beta^(1/4) + K1 beta^(-1/2)",
+    "dry_n_prefactor": "number of patches n = K alpha^-1 beta^(1/8)",
+    "dry_width_prefactor": "mean full patch width l_f = K alpha beta^(-3/8)",
+    "dry_total_width_prefactor": "total contact width n l_f = K beta^(-1/4)",
+}
+
 
 def _entry(expr, description, accuracy=None, value=None):
     if expr is None:
@@ -58,33 +83,10 @@ def _base_table() -> dict:
     t["L2_ahat4_coefficient"] = _entry(
         finite_ahat.lift_eps2_ahat_series_coefficient(4), "c4 in the same expansion")
     t["D1_decay_rate"] = _entry(sp.pi, "D1, L1 ~ poly(k) exp(-k), k = pi/ahat: rate pi in 1/ahat")
-    for key, v in large_lambda.laws().items():
-        desc = {
-            "c_large_lam_prefactor": "|c| ~ K lam^(4/7), K = (L0/48)^(2/7)",
-            "c_large_lam_exponent": "exponent of lam in |c|",
-            "mu_large_lam_prefactor": "mu 2R/ell ~ K lam^(5/7), K = (D0/8)(48/L0)^(1/7)",
-            "mu_large_lam_exponent": "exponent of lam in mu 2R/ell",
-            "c_large_lam_beta2_relative": "|c| = |c|_0 (1 + k beta^2/|c|_0^2): k = L2/(14 L0)",
-            "mu_large_lam_beta2_relative": (
-                "mu = mu_0 (1 + k beta^2/|c|_0^2): k = D2/(4D0) - L2/(28L0)"),
-            "mu_large_lam_beta2_prefactor": "(mu - mu0) 2R/ell ~ K beta^2 lam^(-3/7)",
-            "mu_large_lam_beta2_exponent": "exponent of lam in (mu - mu0)",
-            "Lambda0_prefactor": "Lambda = K lam^(-3/7) on the smooth large-lam branch",
-            "c_large_lam_Lambda2_relative": "|c| = |c|_0 (1 + k Lambda0^2): k = (2/7) Llam2/L0",
-            "mu_large_lam_Lambda2_relative": (
-                "mu = mu_0 (1 + k Lambda0^2): k = Dlam2/D0 - Llam2/(7L0)"),
-        }[key]
-        t[key] = _entry(v, desc)
-    for key, v in dry_scaling.laws().items():
-        desc = {
-            "dry_C_prefactor": "dry, beta >> 1, alpha -> 0: c + beta/2 = K beta^(1/4)",
-            "dry_C_exponent": "exponent of beta in c + beta/2",
-            "dry_C_correction": "next term: c + beta/2 = K beta^(1/4) + K1 beta^(-1/2)",
-            "dry_n_prefactor": "number of patches n = K alpha^-1 beta^(1/8)",
-            "dry_width_prefactor": "mean full patch width l_f = K alpha beta^(-3/8)",
-            "dry_total_width_prefactor": "total contact width n l_f = K beta^(-1/4)",
-        }[key]
-        t[key] = _entry(v, desc)
+    for laws, descriptions in ((large_lambda.laws(), _LARGE_LAM_DESCRIPTIONS),
+                               (dry_scaling.laws(), _DRY_DESCRIPTIONS)):
+        for key, v in laws.items():
+            t[key] = _entry(v, descriptions[key])
     t["small_lam_hstar_prefactor"] = _entry(small_lambda.hstar_prefactor(),
                                             "smooth, lam -> 0: h* ~ K lam^(1/2) (leading order)")
     t["small_lam_mu_prefactor"] = _entry(

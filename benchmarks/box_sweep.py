@@ -13,13 +13,11 @@ already there). Prints the failures and the wall-time quantiles at the end.
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
 import itertools
-import json
 import math
-import os
 import time
-from pathlib import Path
+
+from resumable import run_resumable
 
 CASES = list(itertools.product([1e-3, 1e-2, 0.05, 0.3, 3.0, 100.0, 1e4], [0.02, 0.1, 1.0],
                                [0.5, 2.0, 10.0], [0.0, 1.0]))
@@ -57,22 +55,8 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=42)
     a = ap.parse_args(argv)
     cases = CASES if a.random == 0 else _random_cases(a.random, a.seed)
-    out = Path(a.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    done = set()
-    if out.exists():
-        done = {tuple(json.loads(x)[k] for k in ("lam", "alpha", "beta", "phase"))
-                for x in out.read_text().splitlines() if x.strip()}
-    todo = [c for c in cases if c not in done]
-    with cf.ProcessPoolExecutor(a.workers, max_tasks_per_child=1) as ex:
-        futs = [ex.submit(run_case, c, a.tol) for c in todo]
-        for f in cf.as_completed(futs):
-            row = f.result()
-            with out.open("a") as fh:
-                fh.write(json.dumps(row) + "\n")
-                fh.flush()
-                os.fsync(fh.fileno())
-    rows = [json.loads(x) for x in out.read_text().splitlines() if x.strip()]
+    rows = run_resumable(a.out, cases, ("lam", "alpha", "beta", "phase"), run_case, a.tol,
+                         workers=a.workers)
     ok = sorted(r["wall_s"] for r in rows if r["ok"])
     print(f"{len(ok)}/{len(rows)} converged")
     for r in rows:

@@ -12,17 +12,15 @@ so an interrupted run resumes where it stopped (rows already present are skipped
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
-import json
-import os
 import time
-from pathlib import Path
+
+from resumable import run_resumable
 
 CASES = [(lam, 0.1, beta) for lam in (1e-3, 0.05, 0.5, 5.0, 100.0, 1e4) for beta in (0.0, 1.0, 4.0)]
 CASES.append((0.05, 0.02, 1.0))
 
 
-def run_case(case, tol, bvp_timeout):
+def run_case(case, tol):
     import numerics as n
 
     lam, alpha, beta = case
@@ -52,25 +50,8 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--workers", type=int, default=1)
     a = ap.parse_args(argv)
-    out = Path(a.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    done = set()
-    if out.exists():
-        for line in out.read_text().splitlines():
-            if line.strip():
-                r = json.loads(line)
-                done.add((r["lam"], r["alpha"], r["beta"]))
-    todo = [c for c in CASES if c not in done]
-    with cf.ProcessPoolExecutor(a.workers) as ex:
-        futs = {ex.submit(run_case, c, a.tol, 600): c for c in todo}
-        for f in cf.as_completed(futs):
-            row = f.result()
-            with out.open("a") as fh:  # one whole line per finished case
-                fh.write(json.dumps(row) + "\n")
-                fh.flush()
-                os.fsync(fh.fileno())
-            print(json.dumps(row), flush=True)
-    rows = [json.loads(x) for x in out.read_text().splitlines() if x.strip()]
+    rows = run_resumable(a.out, CASES, ("lam", "alpha", "beta"), run_case, a.tol,
+                         workers=a.workers)
     print("\n| lam | alpha | beta | c | h* | mu | err est | newton-bvp | wall_s | nodes |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (r["alpha"] != 0.1, r["lam"], r["beta"])):

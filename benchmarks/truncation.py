@@ -14,7 +14,7 @@ import numerics as n
 from numerics.full_solver import solve_newton
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from reference_problems import PANEL  # noqa: E402
+from reference_problems import PANEL
 
 
 def main():

@@ -28,7 +28,7 @@ from .solution import Solution
 __all__ = ["solve_bvp_method"]
 
 
-def _system(params: Params, pg, dpg, Lg):
+def _system(params: Params, xa: float, xb: float, pg, dpg, Lg):
     """y = (p - pg(x), Lam - Lg(x)) with Lg' = pg: only the (small) departures from a
     reference are states, so collocation residuals are not swamped by rounding in
     differences of O(1) values on tiny intervals."""
@@ -70,13 +70,7 @@ def _system(params: Params, pg, dpg, Lg):
         dk = np.array([[-Tac, -Tah], [0, 0], [-Tbc, -Tbh], [Wc, Wh]])
         return dya, dyb, dk
 
-    xa = xb = None
-
-    def set_domain(a, b):
-        nonlocal xa, xb
-        xa, xb = a, b
-
-    return fun, fun_jac, bc, bc_jac, set_domain
+    return fun, fun_jac, bc, bc_jac
 
 
 def _forces(sol, c, H, params: Params, pg):
@@ -101,9 +95,8 @@ def _forces(sol, c, H, params: Params, pg):
     pres_i = tri(lambda t: -surface_slope(t, params) * pfun(t))
     lift_i = tri(pfun)
     a, b = x[0], x[-1]
-    inf = 1e300  # a tail from the left end only: the right end pushed to infinity
-    left_drag = shear_tail(a, inf, c, H, params) + pressure_drag_tail(a, inf, c, H, params)
-    left_lift = load_tail(a, inf, c, H, params)[0]
+    left_drag = shear_tail(a, None, c, H, params) + pressure_drag_tail(a, None, c, H, params)
+    left_lift = load_tail(a, None, c, H, params)[0]
     cum_drag = left_drag + np.concatenate([[0.0], np.cumsum(shear_i + pres_i)])
     cum_lift = left_lift + np.concatenate([[0.0], np.cumsum(lift_i)])
     wall += friction_tail(a, b, c, H, params)
@@ -120,8 +113,7 @@ def _scalars(res, params, pg):
 
 
 def _run(params, refs, x, y, k, tol, max_nodes):
-    fun, fun_jac, bc, bc_jac, set_domain = _system(params, *refs)
-    set_domain(x[0], x[-1])
+    fun, fun_jac, bc, bc_jac = _system(params, x[0], x[-1], *refs)
     with np.errstate(all="ignore"):
         res = solve_bvp(fun, bc, x, y, p=k, fun_jac=fun_jac, bc_jac=bc_jac, tol=tol,
                         max_nodes=max_nodes, bc_tol=tol)

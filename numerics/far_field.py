@@ -17,7 +17,8 @@ against a SymPy expansion in the tests.
 
 Tails of the load and friction integrals follow by integrating the series term by term:
 with G_n(x) = x^(1-n)/(1-n), int_{x_R}^inf x^-n dx + int_{-inf}^{x_L} x^-n dx
-= G_n(x_L) - G_n(x_R); odd powers cancel on a symmetric domain.
+= G_n(x_L) - G_n(x_R); odd powers cancel on a symmetric domain. Passing ``None`` for one
+end gives the tail on the other side only.
 """
 
 from __future__ import annotations
@@ -35,6 +36,12 @@ __all__ = [
     "series_tail",
     "shear_tail",
 ]
+
+
+def _tails(G, x_left, x_right) -> float:
+    """G(x_left) - G(x_right) for an antiderivative G vanishing at infinity: the integral
+    over (-inf, x_left) and (x_right, inf). ``None`` for an end means no tail on that side."""
+    return (0.0 if x_left is None else G(x_left)) - (0.0 if x_right is None else G(x_right))
 
 
 def _G(x, n):
@@ -90,13 +97,13 @@ def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Pa
         def Gosc(x):  # antiderivative of -lam beta x^-6 sin(kx+ph)/k, leading order
             return lam * beta * x**-6 * np.cos(k * x + ph) / (k * k)
 
-        W += Gosc(x_left) - Gosc(x_right)
+        W += _tails(Gosc, x_left, x_right)
     return W, dW_dc, dW_dh
 
 
 def series_tail(coeffs: dict, x_left: float, x_right: float) -> float:
     """sum_n b_n [G_n(x_left) - G_n(x_right)]: both tails of sum_n b_n x^-n."""
-    return sum(bn * (_G(x_left, n) - _G(x_right, n)) for n, bn in coeffs.items())
+    return sum(bn * _tails(lambda x, n=n: _G(x, n), x_left, x_right) for n, bn in coeffs.items())
 
 
 def _osc4(x, params, amp):
@@ -126,7 +133,7 @@ def friction_tail(x_left: float, x_right: float, c: float, h_star: float, params
     T = series_tail(b, x_left, x_right)
     if beta != 0.0:
         amp = -lam * beta / 3.0
-        T += _osc4(x_left, params, amp) - _osc4(x_right, params, amp)
+        T += _tails(lambda x: _osc4(x, params, amp), x_left, x_right)
     return T
 
 
@@ -144,7 +151,7 @@ def shear_tail(x_left: float, x_right: float, c: float, h_star: float, params: P
     T = series_tail(b, x_left, x_right)
     if beta != 0.0:
         amp = lam * beta / 6.0
-        T += _osc4(x_left, params, amp) - _osc4(x_right, params, amp)
+        T += _tails(lambda x: _osc4(x, params, amp), x_left, x_right)
     return T
 
 
@@ -165,8 +172,8 @@ def pressure_drag_tail(x_left: float, x_right: float, c: float, h_star: float,
             return -(beta / 2.0) * sum(a[j] * (x**-j * np.cos(arg) + j * x ** (-j - 1) * np.sin(arg) / k)
                                        for j in (3, 5))
 
-        T += G(x_left) - G(x_right)
+        T += _tails(G, x_left, x_right)
         # -2x times the oscillatory pressure -lam beta u^6 sin/k: x^-5 sin -> O(u^5/k^2)
         amp = 2.0 * lam * beta / k
-        T += amp * (-(x_left**-5) * np.cos(k * x_left + ph) / k + x_right**-5 * np.cos(k * x_right + ph) / k)
+        T += _tails(lambda x: -amp * x**-5 * np.cos(k * x + ph) / k, x_left, x_right)
     return T

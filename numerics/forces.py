@@ -112,8 +112,7 @@ def cumulative_drag(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
     xl = mesh.x[0]
     cc, hh = c[0], H[0]
     ig = _integrands(mesh, z, params)
-    far = -1e300  # right end pushed to infinity: only the left tail contributes
-    left = shear_tail(xl, -far, cc, hh, params) + pressure_drag_tail(xl, -far, cc, hh, params)
+    left = shear_tail(xl, None, cc, hh, params) + pressure_drag_tail(xl, None, cc, hh, params)
     return _cumulative(mesh, ig["shear"], 0.0) + _cumulative(mesh, ig["pressure"], left)
 
 
@@ -121,6 +120,6 @@ def cumulative_lift(mesh: Mesh, z: np.ndarray, params: Params) -> np.ndarray:
     """L(x) = int_{-inf}^x p ds at the nodes; L(+inf) = 4/3 at fixed load."""
     _, c, H, _ = unpack(z)
     xl = mesh.x[0]
-    left = load_tail(xl, 1e300, c[0], H[0], params)[0]
+    left = load_tail(xl, None, c[0], H[0], params)[0]
     inc = _integrands(mesh, z, params)["hermite_load"]
     return left + np.concatenate([[0.0], np.cumsum(inc)])

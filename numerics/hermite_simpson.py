@@ -45,8 +45,19 @@ from scipy.linalg.lapack import dgtsv
 from .far_field import load_tail, pressure_tail
 from .params import Params
 
-__all__ = ["Mesh", "make_mesh", "residual_and_jacobian", "pack", "unpack", "Jacobian",
-           "solve_linear", "LOAD", "flux_function", "interval_values", "min_film"]
+__all__ = [
+    "LOAD",
+    "Jacobian",
+    "Mesh",
+    "flux_function",
+    "interval_values",
+    "make_mesh",
+    "min_film",
+    "pack",
+    "residual_and_jacobian",
+    "solve_linear",
+    "unpack",
+]
 
 LOAD = 4.0 / 3.0
 
@@ -62,10 +73,6 @@ class Mesh:
         self.xm = 0.5 * (x[:-1] + x[1:])
         self.g = g
         self.gm = gm
-
-    @property
-    def n_nodes(self) -> int:
-        return self.x.size
 
 
 def make_mesh(x: np.ndarray, params: Params) -> Mesh:
@@ -178,7 +185,7 @@ def interval_values(mesh: Mesh, p, c, H, lam):
 
 def min_film(mesh: Mesh, z: np.ndarray, lam: float) -> float:
     """Smallest film thickness over nodes and Hermite midpoints."""
-    p, c, H, _ = unpack(z)
+    p, _, H, _ = unpack(z)
     cc = z[-1]
     hL = p[:-1] + mesh.g[:-1] - cc
     hR = p[1:] + mesh.g[1:] - cc

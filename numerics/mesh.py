@@ -19,10 +19,11 @@ from __future__ import annotations
 import numpy as np
 
 from .errors import ConvergenceError
-from .hermite_simpson import Mesh, interval_values, make_mesh, unpack
+from .geometry import surface
+from .hermite_simpson import Mesh, interval_values, unpack
 from .params import Params
 
-__all__ = ["adapted_nodes", "fourth_derivative", "interpolate_solution", "uniform_nodes"]
+__all__ = ["adapted_nodes", "fourth_derivative", "interpolate_solution"]
 
 
 def _merged(mesh: Mesh, z: np.ndarray, params: Params):
@@ -68,12 +69,6 @@ def _limit_ratio(rho: np.ndarray, y: np.ndarray, growth: float = 0.3) -> np.ndar
     return np.exp(np.maximum(fwd, bwd))
 
 
-def uniform_nodes(X: float, spacing) -> np.ndarray:
-    """Nodes on [-X, X] equidistributing 1/spacing(y) given on a fine provisional grid."""
-    y = np.linspace(-X, X, 20001)
-    return _equidistribute(y, 1.0 / spacing(y))
-
-
 def _equidistribute(y: np.ndarray, rho: np.ndarray) -> np.ndarray:
     s = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(y))])
     n = max(int(np.ceil(s[-1])), 8)
@@ -84,10 +79,15 @@ def _equidistribute(y: np.ndarray, rho: np.ndarray) -> np.ndarray:
 
 
 WEAK_PATTERN = 0.01
+FAR_SPACING = 0.15  # largest spacing relative to max(|x|, 1)
 
 
 def pattern_spacing(params: Params, n_pattern: int) -> float:
     return np.inf if params.beta == 0.0 else 2.0 * params.alpha / n_pattern
+
+
+def _far_spacing(y: np.ndarray) -> np.ndarray:
+    return FAR_SPACING * np.maximum(np.abs(y), 1.0)
 
 
 def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: float,
@@ -97,22 +97,21 @@ def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: fl
     d4 = fourth_derivative(y, F)
     with np.errstate(divide="ignore"):
         d_err = kappa / np.maximum(d4, 1e-300) ** 0.2
-    d_far = 0.15 * np.maximum(np.abs(y), 1.0)
     d_pat = pattern_spacing(params, n_pattern)
     if np.isfinite(d_pat):
         # where the pattern is a weak perturbation of the film (|beta|/2 < WEAK h) half the
         # floor suffices: the error indicator still sees it, and Richardson checks the result
-        h = P + surface_on(y, params) - unpack(z)[1][0]
+        h = P + surface(y, params) - z[-1]
         d_pat = np.where(0.5 * abs(params.beta) < WEAK_PATTERN * h, 2.0 * d_pat, d_pat)
-    d = np.minimum(np.minimum(d_err, d_far), d_pat)
+    d = np.minimum(np.minimum(d_err, _far_spacing(y)), d_pat)
     rho = _limit_ratio(1.0 / d, y)
     if X > y[-1] or -X < y[0]:  # extend with the far-field spacing
         yl = np.linspace(-X, y[0], 50, endpoint=False) if -X < y[0] else np.empty(0)
         yr = np.linspace(y[-1], X, 51)[1:] if X > y[-1] else np.empty(0)
         ye = np.concatenate([yl, y, yr])
-        re = np.concatenate([1.0 / np.minimum(0.15 * np.abs(yl), pattern_spacing(params, n_pattern)),
-                             rho,
-                             1.0 / np.minimum(0.15 * np.abs(yr), pattern_spacing(params, n_pattern))])
+        d_pat = pattern_spacing(params, n_pattern)
+        re = np.concatenate([1.0 / np.minimum(_far_spacing(yl), d_pat), rho,
+                             1.0 / np.minimum(_far_spacing(yr), d_pat)])
         y, rho = ye, re
     keep = (y >= -X) & (y <= X)
     y, rho = y[keep], rho[keep]
@@ -120,7 +119,6 @@ def adapted_nodes(mesh: Mesh, z: np.ndarray, params: Params, kappa: float, X: fl
         y, rho = np.concatenate([[-X], y]), np.concatenate([[rho[0]], rho])
     if y[-1] < X:
         y, rho = np.concatenate([y, [X]]), np.concatenate([rho, [rho[-1]]])
-    # pattern floor must hold on the new grid even where y is coarser than the pattern
     total = np.sum(0.5 * (rho[1:] + rho[:-1]) * np.diff(y))
     if total > max_nodes:
         raise ConvergenceError(f"adapted mesh would need {int(total)} nodes (> {max_nodes})",
@@ -149,20 +147,10 @@ def interpolate_solution(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.nd
     t2, t3 = t * t, t * t * t
     p_new = ((2 * t3 - 3 * t2 + 1) * p[i] + (t3 - 2 * t2 + t) * d * F[i]
              + (-2 * t3 + 3 * t2) * p[i + 1] + (t3 - t2) * d * F[i + 1])
-    g_new = surface_on(x_new, params)
+    g_new = surface(x_new, params)
     h_herm = p_new + g_new - cc
     y, _, P = _merged(mesh, z, params)
-    h_log = np.exp(np.interp(x_new, y, np.log(P + surface_on(y, params) - cc)))
+    h_log = np.exp(np.interp(x_new, y, np.log(P + surface(y, params) - cc)))
     bad = ~(h_herm > 0.5 * h_log)
     p_new[bad] = h_log[bad] - g_new[bad] + cc
     return pack(p_new, cc, HH)
-
-
-def surface_on(x, params):
-    from .geometry import surface
-
-    return surface(x, params)
-
-
-def mesh_from_nodes(x: np.ndarray, params: Params) -> Mesh:
-    return make_mesh(x, params)

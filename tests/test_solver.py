@@ -168,10 +168,10 @@ def test_cumulative_forces_end_on_the_totals(panel_solutions):
     s = panel_solutions["profile"]
     x, D = s.cumulative_drag()
     x, L = s.cumulative_lift()
-    right = (shear_tail(1e300, x[-1], s.c, s.h_star, s.params)
-             + pressure_drag_tail(1e300, x[-1], s.c, s.h_star, s.params))
+    right = (shear_tail(None, x[-1], s.c, s.h_star, s.params)
+             + pressure_drag_tail(None, x[-1], s.c, s.h_star, s.params))
     assert abs(D[-1] + right - s.drag) < 2e-7 * s.drag  # cylinder vs wall form, as above
-    assert abs(L[-1] + load_tail(1e300, x[-1], s.c, s.h_star, s.params)[0] - 4 / 3) < 1e-10
+    assert abs(L[-1] + load_tail(None, x[-1], s.c, s.h_star, s.params)[0] - 4 / 3) < 1e-10
     # the lift accumulates monotonically over the inlet side, where p > 0
     inlet = (x < -1.2)
     assert np.all(np.diff(L[inlet]) >= -1e-14)
