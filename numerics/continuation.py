@@ -52,7 +52,7 @@ class Context:
     x_hat: float
     iterations: int = 0
     folds: list = field(default_factory=list)
-    max_iterations: int = 12000  # Newton iterations per solve before giving up
+    max_iterations: int = 60000  # Newton iterations per solve before giving up
     path_step_tol: float = 1e-6  # Newton step tolerance on the way (the target is re-solved)
     last_residual: float = float("nan")  # residual of the latest failed attempt
 
@@ -178,7 +178,7 @@ def _unit_tangent(m, z, params, which, w, orient):
 
 
 def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: Context,
-                           max_steps: int = 400, escape: float | None = None):
+                           max_steps: int = 4000, escape: float | None = None):
     """Pseudo-arclength continuation from a converged (m, z, params) toward s = s_end.
 
     Returns at s_end, or (with ``escape``) as soon as s has moved past the starting
@@ -232,10 +232,11 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         x_prev = m.x
         if accepted % ARC_REMESH_EVERY == 0:
             try:
-                m1, z1r = remesh(make_mesh(m.x, p1), z1, p1, ctx, stage)
-                m, z1 = m1, z1r
+                m, z1, s1 = _remesh_on_branch(make_mesh(m.x, p1), z1, s1, tz, ts, p1, which, ctx,
+                                              stage)
+                p1 = _with_s(params, which, s1)
             except ConvergenceError:
-                pass  # keep the old mesh near the fold, where the fixed-s problem is singular
+                pass  # keep the old mesh
         old_tz, old_ts, old_x = tz, ts, x_prev
         w = _weights(z1)
 
@@ -260,6 +261,23 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
         f"{math.exp(s_end) if which == 'loglam' else s_end:.6g} within {max_steps} steps "
         f"(last turning points passed near {name} = {folds})",
         residual=ctx.last_residual, iterations=ctx.iterations, params=params.to_dict(), stage=stage)
+
+
+def _remesh_on_branch(m, z, s, tz, ts, params, which, ctx, stage):
+    """Adapt the mesh to the branch point (z, s) and re-solve there with the arclength
+    constraint (the tangent carried to the new nodes), which stays regular at folds where
+    a fixed-s solve is singular."""
+    X = half_width(z[-1], params.beta, ctx.x_hat)
+    x_new = meshing.adapted_nodes(m, z, params, ctx.kappa, X)
+    z_new = meshing.interpolate_solution(m, z, params, x_new)
+    tz_new = np.empty_like(z_new)
+    tz_new[0:-1:2] = np.interp(x_new, m.x, tz[0:-1:2])
+    tz_new[1:-1:2] = tz[1]
+    tz_new[-1] = tz[-1]
+    m_new = make_mesh(x_new, params)
+    z1, s1, _ = _corrector(m_new, z_new, s, tz_new, ts, _weights(z_new), params, which, ctx,
+                           stage)
+    return m_new, z1, s1
 
 
 def _corrector(m, z_p, s_p, tz, ts, w, params, which, ctx, stage, max_iter=15, tol=None):

@@ -13,7 +13,7 @@ import pytest
 import numerics as n
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
-from box_sweep import CASES  # noqa: E402
+from box_sweep import CASES
 
 
 @pytest.mark.slow

@@ -1,0 +1,32 @@
+"""Slow: the folded branch at small lam with a moderate pattern (run with --runslow).
+
+At lam = 1e-3, alpha = 0.1, beta = 1 the branch followed down from lam = 5 passes a
+cascade of folds (the exit-side gaps close one by one; the last one closes at nearly
+constant lam ~ 3.74e-3, see numerics/NOTES.md). The steady state the solver returns is
+checked against pseudo-transient relaxation on a fixed uniform mesh
+(tests/relaxation_reference.py), which uses neither continuation nor mesh adaptation.
+
+Measured with `python tests/relaxation_reference.py 1e-3 0.1 1 0 2e-4 1e-4`: d0 = 2e-4
+and 1e-4 give c = 0.8622465207, 0.8622465859 and h* = 0.0030934277, 0.0030934272, so the
+d0 = 1e-4 value is within |change|/15 ~ 5e-9 (c) and 1e-8 (h*) relative of its mesh limit;
+the Newton solution at tol 1e-8 differs from it by 5e-9 (c) and 1e-9 (h*). The bound 3e-8
+is the relaxation's estimated error plus the solver's tol plus margin; another steady
+state would differ by more than 1e-2.
+"""
+
+import numpy as np
+import pytest
+from relaxation_reference import relax
+
+import numerics as n
+
+
+@pytest.mark.slow
+def test_folded_branch_reaches_the_relaxed_steady_state():
+    P = n.Params(1e-3, 0.1, 1.0, 0.0)
+    s = n.solve(P, tol=1e-8)
+    assert s.error_estimate <= 0.5e-8
+    assert abs(s.load - 4 / 3) < 1e-10 and np.all(s.h > 0)
+    c_ref, h_ref, _ = relax(P, d0=1e-4)
+    assert abs(s.c - c_ref) <= 3e-8 * abs(c_ref)
+    assert abs(s.h_star - h_ref) <= 3e-8 * h_ref
