@@ -32,7 +32,11 @@ ARC_MAX_STEP = 50.0  # largest pseudo-arclength step (weighted norm)
 ARC_REMESH_EVERY = 3  # remesh after every k-th accepted arclength step
 ARC_CORRECTOR_TOL = 1e-9  # the final solve at the target is the accurate one
 ARC_ESCAPE = 0.05  # leave arclength once this far past the stall (in s)
+ARC_RUNAWAY = 4.0  # give up once |s - target| exceeds this times the initial distance (+1)
 ARC_GROW_ITERS = 6  # grow the step after correctors this short, shrink after twice this
+
+_SINGULAR = ("; the fixed-parameter Jacobian is numerically singular along the branch: a "
+             "continuum of steady states, see numerics/NOTES.md")
 
 __all__ = [
     "Context",
@@ -202,8 +206,9 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
             ctx.last_residual = exc.residual
             dsig *= 0.5
             if dsig < 1e-6:
+                why = _SINGULAR if abs(ts) < 1e-10 else ""
                 raise ConvergenceError(f"arclength continuation in {name} failed: no step "
-                                       "converges (a singular point of the branch?)",
+                                       f"converges (tangent {which}-component {abs(ts):.1e}{why})",
                                        residual=ctx.last_residual, iterations=ctx.iterations,
                                        params=params.to_dict(), stage=stage) from None
             continue
@@ -225,6 +230,11 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
                                        "target", residual=ctx.last_residual, iterations=ctx.iterations, params=params.to_dict(),
                                        stage=stage)
             continue
+        if abs(s1 - s_end) > ARC_RUNAWAY * abs(s_start - s_end) + 1.0:
+            raise ConvergenceError(f"arclength continuation in {name} ran away from the target "
+                                   f"(reached {name} = {math.exp(s1) if which == 'loglam' else s1:.4g})",
+                                   residual=ctx.last_residual, iterations=ctx.iterations,
+                                   params=params.to_dict(), stage=stage)
         p1 = _with_s(params, which, s1)
         if ts * direction < 0 or (s1 - s) * direction < 0:
             ctx.folds.append((name, math.exp(s) if which == "loglam" else s))

@@ -10,6 +10,8 @@ class ConvergenceError(RuntimeError):
 
     Attributes
     ----------
+    message : str
+        What failed, without the diagnostics appended to ``str(exc)``.
     residual : float
         Max-norm of the discrete residual at the last iterate.
     iterations : int
@@ -23,6 +25,7 @@ class ConvergenceError(RuntimeError):
 
     def __init__(self, message: str, *, residual: float = float("nan"), iterations: int = 0,
                  params: dict | None = None, stage: str = ""):
+        self.message = message
         self.residual = float(residual)
         self.iterations = int(iterations)
         self.params = dict(params or {})

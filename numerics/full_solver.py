@@ -13,7 +13,9 @@ Strategy (no user guess needed):
 
 1. start at lam0 = max(lam, 5) from the rigid small-deformation solution
    p = (lam |c|^(-3/2)/6) P0(x/|c|^(1/2)), P0 = -2X/(1+X^2)^2, h* = 4|c|/3,
-   |c| = (pi lam^2/128)^(2/7), which is inside Newton's basin there;
+   |c| = (pi lam^2/128)^(2/7), which is inside Newton's basin there; if steps 1-3 fail,
+   they are retried from the larger start speeds of :func:`start_speeds`, where the
+   pattern is a weaker perturbation of the rigid film;
 2. switch the pattern on by continuation in beta at lam0, where it is weakest;
 3. continue down in log lam to the target with the pattern present;
    both continuations use a tangent predictor (dz/ds = -J^-1 dr/ds), adaptive steps and,
@@ -75,26 +77,52 @@ def _rel_errors(q_fine, q_coarse):
     return np.abs(q_fine - q_coarse) / 15.0 / scale
 
 
-def solve_newton(params: Params, tol: float = 1e-8, *, x_hat: float = X_HAT,
-                 max_refinements: int = 8, max_nodes: int = 400_000) -> Solution:
-    """Solve the full problem by adaptive Hermite-Simpson + Newton (see module docstring)."""
-    t0 = time.perf_counter()
-    ctx = Context(kappa=_kappa(max(tol, KAPPA_TOL_CONT)), x_hat=x_hat)
-    # 1. smooth start
-    lam0 = max(params.lam, LAM_RIGID)
+def _follow_path(params: Params, lam0: float, ctx: Context, x_hat: float):
+    """Steps 1-3: the rigid start at lam0, the pattern switched on in beta at lam0, then
+    down in log lam to params.lam. Returns (mesh, z) at params."""
     cur = Params(lam0, params.alpha, 0.0, params.phase)
     x, zg = _rigid_start(cur, x_hat)
     m, z = solve_on(x, zg, cur, ctx, "rigid start")
     m, z = remesh(m, z, cur, ctx, "rigid start")
-    # 2. pattern, switched on at the (large) start speed where it is a weak perturbation
     if params.beta != 0.0:
         x_new = meshing.adapted_nodes(m, z, params, ctx.kappa, m.x[-1])
         m, z = solve_on(x_new, meshing.interpolate_solution(m, z, cur, x_new), cur, ctx,
                         "pattern mesh")
         m, z, cur = natural_continuation(m, z, cur, params.beta, "beta", ctx)
-    # 3. continuation down in speed with the pattern present
     if params.lam < lam0:
         m, z, cur = natural_continuation(m, z, cur, params.lam, "loglam", ctx)
+    return m, z
+
+
+def start_speeds(params: Params) -> tuple[float, ...]:
+    """Start speeds tried in turn: lam0 = max(lam, 5), then, if the path from there
+    fails, speeds where the pattern is weaker against the rigid gap |c| =
+    (pi lam0^2/128)^(2/7): |beta|/2 = |c| and |beta|/2 = |c|/4 (when above the first)."""
+    first = max(params.lam, LAM_RIGID)
+    weak = [math.sqrt(128.0 / math.pi) * (q * 0.5 * abs(params.beta)) ** 1.75 for q in (1.0, 4.0)]
+    return (first, *sorted({w for w in weak if w > 2.0 * first}))
+
+
+def solve_newton(params: Params, tol: float = 1e-8, *, x_hat: float = X_HAT,
+                 max_refinements: int = 8, max_nodes: int = 400_000) -> Solution:
+    """Solve the full problem by adaptive Hermite-Simpson + Newton (see module docstring)."""
+    t0 = time.perf_counter()
+    spent = 0
+    first_error = None
+    for lam0 in start_speeds(params):
+        ctx = Context(kappa=_kappa(max(tol, KAPPA_TOL_CONT)), x_hat=x_hat)
+        try:
+            m, z = _follow_path(params, lam0, ctx, x_hat)
+            break
+        except ConvergenceError as exc:
+            spent += ctx.iterations
+            first_error = first_error or exc
+    else:
+        raise ConvergenceError(f"{first_error.message} (also tried starting at lam0 = "
+                               f"{', '.join(f'{v:.3g}' for v in start_speeds(params)[1:]) or 'none'})",
+                               residual=first_error.residual, iterations=spent,
+                               params=first_error.params, stage=first_error.stage)
+    ctx.iterations += spent
     cur = params
     # 4. refinement to tol
     kappa = _kappa(tol)

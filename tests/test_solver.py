@@ -175,3 +175,19 @@ def test_cumulative_forces_end_on_the_totals(panel_solutions):
     # the lift accumulates monotonically over the inlet side, where p > 0
     inlet = (x < -1.2)
     assert np.all(np.diff(L[inlet]) >= -1e-14)
+
+
+def test_solution_does_not_depend_on_the_start_speed(monkeypatch):
+    # From lam0 = 5 the beta continuation of this case (a point of the random sample
+    # `box_sweep.py --random 100 --seed 7`) runs away from the target, and the solve
+    # retries from the next start speed of start_speeds(); forcing lam0 = 100 takes a
+    # different path. Both estimates are <= tol/2, so honest estimates differ by <= tol.
+    import numerics.full_solver as fs
+
+    P = n.Params(0.21319166160764508, 0.4103100484857832, -5.941764955729676, 0.3185829751011517)
+    assert fs.start_speeds(P)[0] == 5.0 and len(fs.start_speeds(P)) == 3
+    a = n.solve(P, tol=1e-8)
+    monkeypatch.setattr(fs, "LAM_RIGID", 100.0)
+    b = n.solve(P, tol=1e-8)
+    for q in ("c", "h_star", "mu"):
+        assert getattr(a, q) == pytest.approx(getattr(b, q), rel=1e-8, abs=0)
