@@ -32,7 +32,7 @@ ARC_MAX_STEP = 50.0  # largest pseudo-arclength step (weighted norm)
 ARC_REMESH_EVERY = 3  # remesh after every k-th accepted arclength step
 ARC_CORRECTOR_TOL = 1e-9  # the final solve at the target is the accurate one
 ARC_ESCAPE = 0.05  # leave arclength once this far past the stall (in s)
-ARC_RUNAWAY = 4.0  # give up once |s - target| exceeds this times the initial distance (+1)
+ARC_RUNAWAY = 4.0  # give up once |s - target| exceeds this times the leg's length (+1)
 ARC_GROW_ITERS = 6  # grow the step after correctors this short, shrink after twice this
 
 _SINGULAR = ("; the fixed-parameter Jacobian is numerically singular along the branch: a "
@@ -123,7 +123,7 @@ def tangent(m, z, params: Params, which: str):
 def natural_continuation(m, z, params: Params, target: float, which: str, ctx: Context):
     """Follow the branch to s = target by natural-parameter steps; on a stall switch to
     pseudo-arclength continuation from the last converged point."""
-    s = _s_of(params, which)
+    s = s0 = _s_of(params, which)
     s_end = math.log(target) if which == "loglam" else target
     ds = s_end - s
     if which == "loglam":
@@ -150,7 +150,7 @@ def natural_continuation(m, z, params: Params, target: float, which: str, ctx: C
             ds *= 0.4
             if failures >= 3 and abs(ds) < 0.05 * max(1.0, abs(s_end - s)):
                 # stalled (turning point or a sharp transition): walk past it by arclength
-                m, z, params = arclength_continuation(m, z, params, s_end, which, ctx,
+                m, z, params = arclength_continuation(m, z, params, s_end, which, ctx, origin=s0,
                                                       escape=ARC_ESCAPE)
                 s = _s_of(params, which)
                 failures = 0
@@ -182,12 +182,15 @@ def _unit_tangent(m, z, params, which, w, orient):
 
 
 def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: Context,
-                           max_steps: int = 4000, escape: float | None = None):
+                           max_steps: int = 4000, escape: float | None = None,
+                           origin: float | None = None):
     """Pseudo-arclength continuation from a converged (m, z, params) toward s = s_end.
 
     Returns at s_end, or (with ``escape``) as soon as s has moved past the starting
     point by ``escape`` toward s_end with the branch heading there (|t_s| > 0.5), so that
-    cheaper natural continuation can resume."""
+    cheaper natural continuation can resume. Gives up (ConvergenceError) once the branch
+    is more than ARC_RUNAWAY times the length of the leg from ``origin`` (the start of the
+    continuation leg; default: here), plus one, away from s_end."""
     name = "lam" if which == "loglam" else "beta"
     stage = f"arclength continuation in {name}"
     s = _s_of(params, which)
@@ -196,6 +199,7 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
     tz, ts = _unit_tangent(m, z, params, which, w, lambda a, b: direction * b)
     dsig = 0.05
     s_start = s
+    s_origin = s if origin is None else origin
     accepted = 0
     for _ in range(max_steps):
         ctx.check_budget(params, stage)
@@ -230,7 +234,7 @@ def arclength_continuation(m, z, params: Params, s_end: float, which: str, ctx: 
                                        "target", residual=ctx.last_residual, iterations=ctx.iterations, params=params.to_dict(),
                                        stage=stage)
             continue
-        if abs(s1 - s_end) > ARC_RUNAWAY * abs(s_start - s_end) + 1.0:
+        if abs(s1 - s_end) > ARC_RUNAWAY * abs(s_origin - s_end) + 1.0:
             raise ConvergenceError(f"arclength continuation in {name} ran away from the target "
                                    f"(reached {name} = {math.exp(s1) if which == 'loglam' else s1:.4g})",
                                    residual=ctx.last_residual, iterations=ctx.iterations,
