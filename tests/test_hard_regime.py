@@ -1,4 +1,6 @@
-"""Slow: the folded branch at small lam with a moderate pattern (run with --runslow).
+"""Slow: small lam with a pattern, where the branch folds (run with --runslow).
+
+The second test is the point where the steady problem has a continuum of solutions.
 
 At lam = 1e-3, alpha = 0.1, beta = 1 the branch followed down from lam = 5 passes a
 cascade of folds (the exit-side gaps close one by one; the last one closes at nearly
@@ -30,3 +32,16 @@ def test_folded_branch_reaches_the_relaxed_steady_state():
     c_ref, h_ref, _ = relax(P, d0=1e-4)
     assert abs(s.c - c_ref) <= 3e-8 * abs(c_ref)
     assert abs(s.h_star - h_ref) <= 3e-8 * h_ref
+
+
+@pytest.mark.slow
+def test_continuum_of_steady_states_raises_and_says_so():
+    # A point of `box_sweep.py --random 40 --seed 42` (numerics/NOTES.md): on the way down
+    # in lam the fixed-lam Jacobian becomes singular to machine precision (a continuum of
+    # steady states along which c and mu change). The solver must not return one of them
+    # as "the" answer; it raises and names the cause.
+    P = n.Params(0.00958834, 0.562955, -7.82849, 4.22381)
+    with pytest.raises(n.ConvergenceError) as info:
+        n.solve(P, tol=1e-8)
+    assert "numerically singular" in str(info.value)
+    assert info.value.params["lam"] > P.lam  # where the continuation stopped
