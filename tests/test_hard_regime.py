@@ -11,7 +11,7 @@ checked against pseudo-transient relaxation on a fixed uniform mesh
 Measured with `python tests/relaxation_reference.py 1e-3 0.1 1 0 2e-4 1e-4`: d0 = 2e-4
 and 1e-4 give c = 0.8622465207, 0.8622465859 and h* = 0.0030934277, 0.0030934272, so the
 d0 = 1e-4 value is within |change|/15 ~ 5e-9 (c) and 1e-8 (h*) relative of its mesh limit;
-the Newton solution at tol 1e-8 differs from it by 5e-9 (c) and 1e-9 (h*). The bound 3e-8
+the Newton solution at tol 1e-8 differs from it by 5e-9 (c) and 9e-9 (h*). The bound 3e-8
 is the relaxation's estimated error plus the solver's tol plus margin; another steady
 state would differ by more than 1e-2.
 """
