@@ -81,12 +81,16 @@ def solve_on(x, z_guess, params, ctx: Context, stage, max_iter=25, step_tol=None
     return m, res.z
 
 
+def _adapted_guess(m, z, params, ctx: Context, kappa=None):
+    """Nodes adapted to the solution z on [-X, X] and z interpolated onto them."""
+    X = half_width(z[-1], params.beta, ctx.x_hat)
+    x_new = meshing.adapted_nodes(m, z, params, ctx.kappa if kappa is None else kappa, X)
+    return x_new, meshing.interpolate_solution(m, z, params, x_new)
+
+
 def remesh(m, z, params, ctx: Context, stage, kappa=None, step_tol=None):
     """Adapt the mesh to the solution z, interpolate and re-solve at fixed params."""
-    _, c, _, _ = unpack(z)
-    X = half_width(c[0], params.beta, ctx.x_hat)
-    x_new = meshing.adapted_nodes(m, z, params, ctx.kappa if kappa is None else kappa, X)
-    z_guess = meshing.interpolate_solution(m, z, params, x_new)
+    x_new, z_guess = _adapted_guess(m, z, params, ctx, kappa)
     return solve_on(x_new, z_guess, params, ctx, stage, step_tol=step_tol)
 
 
@@ -281,9 +285,7 @@ def _remesh_on_branch(m, z, s, tz, ts, params, which, ctx, stage):
     """Adapt the mesh to the branch point (z, s) and re-solve there with the arclength
     constraint (the tangent carried to the new nodes), which stays regular at folds where
     a fixed-s solve is singular."""
-    X = half_width(z[-1], params.beta, ctx.x_hat)
-    x_new = meshing.adapted_nodes(m, z, params, ctx.kappa, X)
-    z_new = meshing.interpolate_solution(m, z, params, x_new)
+    x_new, z_new = _adapted_guess(m, z, params, ctx)
     tz_new = np.empty_like(z_new)
     tz_new[0:-1:2] = np.interp(x_new, m.x, tz[0:-1:2])
     tz_new[1:-1:2] = tz[1]

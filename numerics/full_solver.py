@@ -109,7 +109,8 @@ def solve_newton(params: Params, tol: float = 1e-8, *, x_hat: float = X_HAT,
     t0 = time.perf_counter()
     spent = 0
     first_error = None
-    for lam0 in start_speeds(params):
+    speeds = start_speeds(params)
+    for lam0 in speeds:
         ctx = Context(kappa=_kappa(max(tol, KAPPA_TOL_CONT)), x_hat=x_hat)
         try:
             m, z = _follow_path(params, lam0, ctx, x_hat)
@@ -118,8 +119,9 @@ def solve_newton(params: Params, tol: float = 1e-8, *, x_hat: float = X_HAT,
             spent += ctx.iterations
             first_error = first_error or exc
     else:
-        raise ConvergenceError(f"{first_error.message} (also tried starting at lam0 = "
-                               f"{', '.join(f'{v:.3g}' for v in start_speeds(params)[1:]) or 'none'})",
+        retried = ", ".join(f"{v:.3g}" for v in speeds[1:])
+        raise ConvergenceError(first_error.message + (f" (also tried starting at lam0 = {retried})"
+                                                      if retried else ""),
                                residual=first_error.residual, iterations=spent,
                                params=first_error.params, stage=first_error.stage)
     ctx.iterations += spent
