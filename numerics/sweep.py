@@ -376,7 +376,12 @@ def sweep(
             fut = pool.submit(solve_point, points[i], tol, method, model, settings, start)
             pending[fut] = (li, pos)
 
-        for li in range(len(todo_lines)):
+        # An inline executor runs a task inside submit(): start one line at a time there, so
+        # each result is written before the next point is solved (an interrupted serial run
+        # keeps its finished points). A pool gets every line at once.
+        window = 1 if isinstance(pool, InlineExecutor) else len(todo_lines)
+        next_line = min(window, len(todo_lines))
+        for li in range(next_line):
             submit(li, 0, None)
         while pending:
             done, _ = cf.wait(list(pending), return_when=cf.FIRST_COMPLETED)
@@ -404,6 +409,9 @@ def sweep(
                     bar.update(1)
                 if pos + 1 < len(todo_lines[li]):
                     submit(li, pos + 1, coarsened_start(sol) if continuation else None)
+                elif next_line < len(todo_lines):
+                    submit(next_line, 0, None)
+                    next_line += 1
         finished = True
     finally:
         if bar is not None:

@@ -153,6 +153,33 @@ def test_failed_points_are_recorded(tmp_path, monkeypatch):
     assert (r2.computed, r2.failed) == (1, 0)
 
 
+def test_interrupted_serial_sweep_of_single_points_keeps_finished_ones(tmp_path, monkeypatch):
+    # Every point its own line (the box sweep's random sample): a serial run that is
+    # interrupted at the third point must already have written the first two.
+    real, calls = sw.solve, []
+
+    def interrupted(params, tol, method, **kw):
+        calls.append(params)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        return real(params, tol=tol, method=method, **kw)
+
+    monkeypatch.setattr(sw, "solve", interrupted)
+    points = [
+        n.Params(lam=lam, alpha=0.1, beta=beta)
+        for lam, beta in [(5.0, 0.0), (3.0, 0.5), (2.0, 1.0), (1.0, 1.5), (0.5, 2.0)]
+    ]
+    assert len(sw._lines(points, "lam")) == len(points)
+    with pytest.raises(KeyboardInterrupt):
+        sw.sweep(points, store=tmp_path, tol=1e-6, workers=1, continuation=False)
+    assert len(calls) == 3
+    done = {json.loads(f.read_text())["params"]["lam"] for f in _files(tmp_path)}
+    assert done == {calls[0].lam, calls[1].lam}
+    monkeypatch.setattr(sw, "solve", real)
+    r = sw.sweep(points, store=tmp_path, tol=1e-6, workers=1, continuation=False)
+    assert (r.reused, r.computed, r.failed) == (2, 3, 0)
+
+
 @pytest.mark.parametrize(
     "make",
     [lambda: cf.ThreadPoolExecutor(2), lambda: cf.ProcessPoolExecutor(2)],
