@@ -21,6 +21,15 @@ and with eta = y/sqrt(6), so that x = (2 - 3y)/y^3 for y in [y1, 1], y1 = (1+sqr
 
     k' = (3/4) [G(y1) - G(1)],   G(y) = sqrt(6) (-40 y^2 + 45 y - 12) / (30 y^5).
 
+The film also lowers the approach c below its dry value 1: load balance on the contact,
+int p dx = int_{-sqrt c}^{sqrt c} (c - x^2 + h) dx + (edge regions, O(lam)) = 4/3, with
+(4/3) c^{3/2} = 4/3 - 2 (1 - c) + O((1 - c)^2) and int h dx = lam^{1/2} int_{-1}^{1} eta dx, gives
+
+    1 - c ~ K_g lam^{1/2},   K_g = (1/2) int_{-1}^{1} eta dx   (lower root)
+        = (1/(2 sqrt6)) [3/y^2 - 6/y]_{y=1}^{y1} = (3/(2 sqrt6)) (1/y1 - 1)^2 = 0.28120...
+
+(eta dx = (y/sqrt6) (6/y^3 - 6/y^4) dy on the same parametrisation).
+
 Open: the corrections (their exponents are set by the inner structure at the double root, which
 is not resolved here) and the outer contributions O(lam log lam) from |x| > 1. Observed (tests,
 finite-difference solves to lam = 3e-5): h*/lam^{1/2} = 0.2750 and mu 2R/ell / lam^{1/2} = 0.9335
@@ -56,6 +65,18 @@ def mu_prefactor() -> sp.Expr:
     y1 = sp.cbrt(1 + sp.sqrt(2)) - sp.cbrt(sp.sqrt(2) - 1)
     G = sp.simplify(F.subs(eta, y / sp.sqrt(6)))
     return sp.Rational(3, 4) * (G.subs(y, y1) - G.subs(y, 1))
+
+
+@functools.cache
+def gap_prefactor() -> sp.Expr:
+    """K_g in 1 - c ~ K_g lam^{1/2} (exact, with the Cardano root y1): (1/2) int eta dx."""
+    es = hstar_prefactor()
+    xq = (es - eta) / (2 * eta**3)
+    F = sp.integrate(sp.simplify(eta * sp.diff(xq, eta)), eta)
+    y1 = sp.cbrt(1 + sp.sqrt(2)) - sp.cbrt(sp.sqrt(2) - 1)
+    G = sp.simplify(F.subs(eta, y / sp.sqrt(6)))
+    # x runs from -1 (y = 1, the inlet double root) to +1 (y = y1)
+    return sp.Rational(1, 2) * (G.subs(y, y1) - G.subs(y, 1))
 
 
 @functools.cache

@@ -21,6 +21,7 @@ from scipy.integrate import solve_bvp
 from scipy.interpolate import CubicSpline
 
 from .errors import ConvergenceError
+from .fixed_mesh import DiscreteSolution
 from .full_solver import solve_newton
 from .full_sommerfeld import FULL_SOMMERFELD
 from .model import Model
@@ -29,7 +30,7 @@ from .relative_error import max_relative_error
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 
-__all__ = ["solve_bvp_method"]
+__all__ = ["collocation_residual", "solve_bvp_method", "solve_bvp_on_mesh"]
 
 
 def _system(params: Params, model: Model, xa: float, xb: float, pg, dpg, Lg):
@@ -149,6 +150,104 @@ def _run(params, model, refs, x, y, k, tol, max_nodes):
             stage="solve_bvp",
         )
     return res
+
+
+def collocation_residual(params: Params, model: Model, refs, x, y, k) -> float:
+    """Largest scaled residual of solve_bvp's collocation equations (Lobatto IIIA, 3 stages)
+    at the state (y, k) on nodes x, computed here from the equations (not by solve_bvp):
+
+        r_i = y_{i+1} - y_i - d_i (f_i + 4 f_m + f_{i+1})/6,
+        y_m = (y_i + y_{i+1})/2 - d_i (f_{i+1} - f_i)/8,   scaled by d_i (1 + |f_m|)."""
+    fun = _system(params, model, x[0], x[-1], *refs)[0]
+    d = np.diff(x)
+    f = fun(x, y, k)
+    xm = 0.5 * (x[:-1] + x[1:])
+    ym = 0.5 * (y[:, :-1] + y[:, 1:]) - d * (f[:, 1:] - f[:, :-1]) / 8.0
+    fm = fun(xm, ym, k)
+    r = y[:, 1:] - y[:, :-1] - d * (f[:, :-1] + 4.0 * fm + f[:, 1:]) / 6.0
+    return float(np.max(np.abs(r) / (d * (1.0 + np.abs(fm)))))
+
+
+def solve_bvp_on_mesh(
+    params: Params,
+    x,
+    start,
+    *,
+    model: Model = FULL_SOMMERFELD,
+    residual_tol: float = 1e-11,
+    max_calls: int = 12,
+) -> DiscreteSolution:
+    """solve_bvp's collocation solution on the fixed nodes ``x``: no node is added.
+
+    For measuring the method's mesh order (``numerics.fixed_mesh``). The unknowns and the
+    reference functions are those of :func:`solve_bvp_method`, with the reference spline
+    through ``start`` (any solution with ``x``, ``p``, ``c``, ``h_star``; the method uses the
+    loose Newton solution). solve_bvp is called with ``max_nodes = x.size`` and a tolerance
+    it cannot meet (1e-13), so after its Newton iterations it stops (status 1, "nodes
+    exceeded") instead of refining; the call is repeated from its result until the
+    collocation residual (:func:`collocation_residual`, computed independently of
+    solve_bvp) is below ``residual_tol``. Raises ``ConvergenceError`` if it is not, if the
+    mesh changed, or if solve_bvp reports a singular Jacobian.
+
+    The reference spline's knots should be nodes of ``x`` (e.g. ``x`` a subdivision of
+    ``start.x``): the spline's p''' jumps at its knots, and a knot inside an interval
+    costs that interval one order.
+    """
+    x = np.asarray(x, dtype=float)
+    if x.ndim != 1 or x.size < 3 or not np.all(np.diff(x) > 0):
+        raise ValueError("x must be a 1-d increasing array of at least 3 nodes")
+    spline = CubicSpline(start.x, start.p)
+    refs = (spline, spline.derivative(), spline.antiderivative())
+    fun, fun_jac, bc, bc_jac = _system(params, model, x[0], x[-1], *refs)
+    y = np.zeros((2, x.size))
+    k = np.array([start.c, start.h_star])
+    iters, resid = 0, np.inf
+    stage = "solve_bvp on a fixed mesh"
+    for _ in range(max_calls):
+        with np.errstate(all="ignore"):
+            res = solve_bvp(
+                fun, bc, x, y, p=k, fun_jac=fun_jac, bc_jac=bc_jac,
+                tol=1e-13, bc_tol=1e-13, max_nodes=x.size,
+            )  # fmt: skip
+        iters += int(res.niter)
+        if res.status == 2:
+            raise ConvergenceError(
+                f"{stage}: {res.message}", iterations=iters, params=params.to_dict(), stage=stage
+            )
+        if not np.array_equal(res.x, x):
+            raise ConvergenceError(
+                f"solve_bvp changed the mesh ({x.size} -> {res.x.size} nodes)",
+                iterations=iters,
+                params=params.to_dict(),
+                stage=stage,
+            )
+        y, k = res.y, res.p
+        resid = collocation_residual(params, model, refs, x, y, k)
+        if resid <= residual_tol:
+            break
+    else:
+        raise ConvergenceError(
+            f"{stage}: collocation residual {resid:.2e} > {residual_tol:g} after {max_calls} "
+            "calls",
+            residual=resid,
+            iterations=iters,
+            params=params.to_dict(),
+            stage=stage,
+        )
+    c, H, mu = _scalars(res, params, model, refs[0])[:3]
+    return DiscreteSolution(
+        method="bvp",
+        params=params,
+        x=x,
+        p=res.y[0] + refs[0](x),
+        c=float(c),
+        h_star=float(H),
+        mu=float(mu),
+        work=int(x.size - 1),
+        steps=0,
+        iterations=iters,
+        residual=resid,
+    )
 
 
 def solve_bvp_method(

@@ -48,13 +48,14 @@ from scipy.integrate import solve_ivp
 
 from .dry_contact import dry_contact
 from .errors import ConvergenceError
+from .fixed_mesh import DiscreteSolution
 from .far_field import friction_tail, load_tail, pressure_drag_tail, pressure_tail, shear_tail
 from .full_sommerfeld import FULL_SOMMERFELD, surface
 from .params import Params
 from .settings import DEFAULT_SETTINGS
 from .solution import Solution
 
-__all__ = ["solve_shooting"]
+__all__ = ["shoot_at_rtol", "solve_shooting"]
 
 X_HAT = DEFAULT_SETTINGS.x_hat  # truncation as for the Newton solver
 LOAD = 4.0 / 3.0
@@ -432,4 +433,46 @@ def _solution(params, sh, run, q, err, integrations, wall):
         wall_s=wall,
         cumulative_drag_values=shear_cum + pres_cum,
         cumulative_lift_values=lift,
+    )
+
+
+def shoot_at_rtol(
+    params: Params,
+    rtol: float,
+    *,
+    start,
+    X: float | None = None,
+    max_fev: int = MAX_FEV,
+) -> DiscreteSolution:
+    """The nested shooting solve at one fixed RK45 tolerance ``rtol`` (no rtol refinement,
+    no error estimate): for measuring the method's order (``numerics.fixed_mesh``).
+
+    ``start`` is a solution with ``c``, ``h_star`` (and ``p``, whose max sets the absolute
+    tolerance scale of p; the load's is 4/3 and the drag's 4 mu/3); ``X`` the half-width
+    of the truncated domain (default: as :func:`solve_shooting`). ``work`` is the number of
+    right-hand-side evaluations of the final integration (at the converged c, h*),
+    ``steps`` its RK45 steps, ``residual`` max(|p(-X) - T(-X)|, |load - 4/3|) there.
+    """
+    if not RTOL_MIN <= rtol < 1.0:
+        raise ValueError(f"rtol must lie in [{RTOL_MIN:g}, 1), got {rtol!r}")
+    c0, H0 = float(start.c), float(start.h_star)
+    if X is None:
+        X = X_HAT * math.sqrt(max(1.0, abs(c0) + 0.5 * abs(params.beta)))
+    p_scale = float(np.max(np.abs(start.p))) if getattr(start, "p", None) is not None else 1.0
+    scales = (p_scale, LOAD, 4.0 * float(start.mu) / 3.0)
+    sh = _Shooter(params, float(X), rtol, scales, max_fev, rtol)
+    run = _outer(sh, c0, H0, xtol=rtol)
+    c, H, mu, _ = _scalars(sh, run)
+    return DiscreteSolution(
+        method="shooting",
+        params=params,
+        x=run.x[::-1].copy(),
+        p=run.y[0][::-1].copy(),
+        c=float(c),
+        h_star=float(H),
+        mu=float(mu),
+        work=int(run.nfev),
+        steps=int(run.x.size - 1),
+        iterations=int(sh.integrations),
+        residual=float(max(abs(run.r1), abs(run.r2))),
     )

@@ -21,25 +21,41 @@ def test_hstar_prefactor_is_the_inlet_double_root():
     assert abs(float(small_lambda.hstar_prefactor()) - np.sqrt(2 / 27)) < 1e-15
 
 
+ES = mp.sqrt(mp.mpf(2) / 27)
+
+
+def _eta(x):
+    """Lower positive root of 2 x eta^3 + eta - eta* = 0 (the branch through eta* at x = 0),
+    by bisection."""
+    if x == 0:
+        return ES
+    lo, hi = mp.mpf(0), (1 / mp.sqrt(6) if x < 0 else ES)  # f(lo) < 0 <= f(hi)
+    for _ in range(100):
+        mid = (lo + hi) / 2
+        if 2 * x * mid**3 + mid - ES < 0:
+            lo = mid
+        else:
+            hi = mid
+    return (lo + hi) / 2
+
+
 def test_mu_prefactor_by_quadrature_in_x():
-    es = mp.sqrt(mp.mpf(2) / 27)
-
-    def eta(x):
-        # lower positive root of 2 x eta^3 + eta - eta* = 0 (the branch through eta* at x = 0)
-        if x == 0:
-            return es
-        lo, hi = mp.mpf(0), (1 / mp.sqrt(6) if x < 0 else es)  # f(lo) < 0 <= f(hi)
-        for _ in range(100):
-            mid = (lo + hi) / 2
-            if 2 * x * mid**3 + mid - es < 0:
-                lo = mid
-            else:
-                hi = mid
-        return (lo + hi) / 2
-
+    eta = _eta
     with mp.workdps(20):
         k = mp.quad(lambda x: mp.mpf(3) / 4 * (1 / (6 * eta(x)) - x * eta(x)), [-1, -0.5, 0, 1])
     assert abs(k - float(small_lambda.mu_prefactor())) < 1e-10, k
+
+
+def test_gap_prefactor_by_quadrature_in_x_and_closed_form():
+    # K_g = (1/2) int_{-1}^{1} eta dx by quadrature in x (bisection roots), against the SymPy
+    # integral in y; and the hand form (3/(2 sqrt6)) (1/y1 - 1)^2
+    with mp.workdps(20):
+        k = mp.quad(_eta, [-1, -0.5, 0, 1]) / 2
+    K = float(small_lambda.gap_prefactor())
+    assert abs(k - K) < 1e-10, k
+    y1 = np.cbrt(1 + np.sqrt(2)) - np.cbrt(np.sqrt(2) - 1)
+    assert abs(y1**3 + 3 * y1 - 2) < 1e-15  # the x = +1 end
+    assert abs(K - 3 * (1 / y1 - 1) ** 2 / (2 * np.sqrt(6))) < 1e-15
 
 
 def _fd_solve(lam, x, p, c, hs, iters=60):
@@ -90,14 +106,18 @@ def test_leading_order_against_finite_difference_solve():
         p, c, hs = _fd_solve(lam, x, p, c, hs)
         h = p + x**2 - c
         mu = 0.75 * np.trapezoid(lam / (6 * h) + 0.5 * h * np.gradient(p, x), x)
-        out.append((lam, hs / np.sqrt(lam), mu / np.sqrt(lam)))
+        out.append((lam, hs / np.sqrt(lam), mu / np.sqrt(lam), (1 - c) / np.sqrt(lam)))
         lam /= 2
     out = np.array(out)[-6:]
     # fit A + B lam^(1/3) + C lam^(2/3): the corrections observed decay roughly like lam^(1/3)
     A = np.vstack([np.ones(6), out[:, 0] ** (1 / 3), out[:, 0] ** (2 / 3)]).T
     kh = np.linalg.lstsq(A, out[:, 1], rcond=None)[0][0]
     km = np.linalg.lstsq(A, out[:, 2], rcond=None)[0][0]
+    kg = np.linalg.lstsq(A, out[:, 3], rcond=None)[0][0]
     assert abs(kh - float(small_lambda.hstar_prefactor())) < 1e-3, kh
     assert abs(km / float(small_lambda.mu_prefactor()) - 1) < 0.01, km
+    # 1 - c: measured 0.28094 against 0.281208 (0.095%; raw (1 - c)/lam^(1/2) falls from 0.2956
+    # to 0.2853 over lam = 1e-3 .. 3e-5), the same extrapolation gives h* to 0.04%: 3x
+    assert abs(kg / float(small_lambda.gap_prefactor()) - 1) < 0.003, kg
     slope = fit_slope(out[:, 0], out[:, 1] * np.sqrt(out[:, 0])).slope
     assert abs(slope - 0.5) < 0.02, slope
