@@ -227,8 +227,7 @@ def solve_bvp_on_mesh(
             break
     else:
         raise ConvergenceError(
-            f"{stage}: collocation residual {resid:.2e} > {residual_tol:g} after {max_calls} "
-            "calls",
+            f"{stage}: collocation residual {resid:.2e} > {residual_tol:g} after {max_calls} calls",
             residual=resid,
             iterations=iters,
             params=params.to_dict(),

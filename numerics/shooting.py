@@ -48,8 +48,8 @@ from scipy.integrate import solve_ivp
 
 from .dry_contact import dry_contact
 from .errors import ConvergenceError
-from .fixed_mesh import DiscreteSolution
 from .far_field import friction_tail, load_tail, pressure_drag_tail, pressure_tail, shear_tail
+from .fixed_mesh import DiscreteSolution
 from .full_sommerfeld import FULL_SOMMERFELD, surface
 from .params import Params
 from .settings import DEFAULT_SETTINGS

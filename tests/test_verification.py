@@ -99,6 +99,7 @@ def test_quick_group_is_registered():
         "large_lam_c_law",
         "dry_scalings",
         "mesh_order_newton",
+        "mesh_order_bvp",
         "eps2_D2_small_ahat",
     } <= set(QUICK)
     assert set(QUICK) < set(checks("full"))
@@ -229,3 +230,31 @@ def test_mirror_along_a_different_path_agrees(params):
     assert m["max_rel_difference"] <= 1.1e-7
     for s in (m["a"], m["b"]):
         assert abs(s.load - 4 / 3) < 1e-10 and np.all(s.h > 0)
+
+
+def test_fixed_mesh_hooks_keep_the_discretisation():
+    """solve_bvp_on_mesh keeps the mesh and solves Newton's discrete equations on it (Lobatto
+    IIIA 3-stage = Hermite-Simpson); shoot_at_rtol's error shrinks with rtol."""
+    from softlube.numerics import Params, solve
+    from softlube.numerics.bvp_solver import solve_bvp_on_mesh
+    from softlube.numerics.fixed_mesh import newton_on_mesh
+    from softlube.numerics.shooting import shoot_at_rtol
+    from softlube.verification.checks_mesh import sinh_mesh, subdivide
+
+    params = Params(2.0, 0.1, 0.0)
+    start = solve(params, tol=1e-6)
+    base = newton_on_mesh(params, sinh_mesh(100), start)
+    x = subdivide(base.x, 2)
+    b = solve_bvp_on_mesh(params, x, base)
+    n = newton_on_mesh(params, x, base)
+    assert np.array_equal(b.x, x) and b.work == 200 and b.residual <= 1e-11
+    # measured 1.3e-15 on the verification meshes: the same discrete solution
+    assert np.max(np.abs(b.scalars - n.scalars) / np.abs(n.scalars)) < 1e-12
+    fine = newton_on_mesh(params, sinh_mesh(3200), n)
+    e = [np.max(np.abs(shoot_at_rtol(params, r, start=n, X=30.0).scalars - fine.scalars))
+         for r in (1e-7, 1e-9)]  # fmt: skip
+    assert e[1] < e[0] / 10, e  # measured: 4.6e-7 -> 3.5e-9 relative (mesh_order_shooting)
+    with pytest.raises(ValueError, match="increasing"):
+        newton_on_mesh(params, x[::-1], base)
+    with pytest.raises(ValueError, match="rtol"):
+        shoot_at_rtol(params, 1e-20, start=n)

@@ -43,28 +43,40 @@ def _all(*names: str) -> bool:
 @check("claim1_alpha_independence", "full")
 def claim1() -> CheckRecord:
     """Paper claim 1: mu depends only weakly on alpha for alpha << 1."""
-    names = ("alpha_independence_two_scale", "alpha_dependence_small_lam")
-    ts, sl = _rec(names[0]), _rec(names[1])
+    names = (
+        "alpha_independence_two_scale",
+        "alpha_limit_homogenised",
+        "alpha_dependence_small_lam",
+    )
+    ts, hl, sl = (_rec(n) for n in names)
     scenes = sl.evidence.get("scenes", {})
     changes = {k: round(v["relative_change_last_halving"], 4) for k, v in scenes.items()}
     mus = {k: [round(m, 4) for m in v["mu"]] for k, v in scenes.items()}
+    onset = {k: round(v, 4) for k, v in hl.evidence.get("onset_alpha", {}).items()}
+    last = {
+        f"lam={r['lam']:g},beta={r['beta']:g}": round(r["relative_deviation"][-1], 4)
+        for r in hl.evidence.get("scenes", [])
+    }
     weak_everywhere = sl.passed and max(changes.values(), default=1.0) < 0.05
     return CheckRecord(
         name="claim1_alpha_independence",
         claim="mu depends only weakly on alpha for alpha << 1",
-        expected="mu(alpha) -> an alpha-independent limit as alpha -> 0",
+        expected="mu(alpha) -> an alpha-independent limit (the homogenised mu) as alpha -> 0",
         expected_value=None,
         measured=sl.measured,
         tolerance=None,
-        verdict="confirmed" if weak_everywhere and ts.passed else "refined",
+        verdict="confirmed" if weak_everywhere and ts.passed and hl.passed else "refined",
         why=(
-            f"at large lam (1e6, eps = 0.15 and 0.3) mu(alpha) tends to the two-scale prediction, deviation "
-            f"~ ahat^{ts.measured:.2f} (expected 2: alpha_independence_two_scale). At beta = 1, "
-            f"alpha = 0.4, 0.2, 0.1, 0.05, 0.025, mu = {mus}: relative change over the last halving "
-            f"{changes}. So the claim holds where the film is thick against the pattern; at small lam "
-            "in the reachable alpha range mu still changes by that much (not weak there)"
+            f"mu(alpha) tends to the two-scale (homogenised) mu at every lam tested: at lam = 1e6 "
+            f"like ahat^{ts.measured:.2f} (alpha_independence_two_scale), and against "
+            f"solve(model='homogenised') like alpha^{hl.measured:.2f} inside its regime "
+            f"(alpha_limit_homogenised; deviation at alpha = 0.025: {last}). 'alpha << 1' is not "
+            f"enough: the regime starts at alpha ~ {onset} (the homogenised estimate reaches 1), "
+            "shrinking with lam, so at small lam mu still depends on alpha in the reachable range: "
+            f"at beta = 1, alpha = 0.4 .. 0.025, mu = {mus}, relative change over the last halving "
+            f"{changes}. Refined: weak alpha-dependence needs alpha below a lam-dependent onset"
         ),
-        passed=ts.passed and sl.passed,
+        passed=ts.passed and hl.passed and sl.passed,
         evidence=_cite(*names),
     )
 

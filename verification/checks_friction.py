@@ -7,8 +7,9 @@ large-beta small-lam law and the paper's large-lam semi-analytic law.
       lam^2 (L_h(eps) + Llam2 Lambda^2) / (48 C^{7/2}) = 1,   mu = lam (D_h(eps) + Dlam2 Lambda^2)/(8 C^{1/2}),
   eps = beta/(2C), Lambda = lam/(6 C^{5/2}); mu(alpha) must tend to it as ahat -> 0, at the
   rate ahat^2 of L2(ahat) (module ``finite_ahat``: L2 = 3 pi/2 + c2 ahat^2 + ...).
-- At small lam there is no homogenised fixed-load model in numerics: the rate of approach is
-  measured from the Cauchy differences |mu(alpha) - mu(alpha/2)|.
+- At any lam, the full mu(alpha) against ``solve(..., model="homogenised")`` (the two-scale
+  Reynolds equation with closed-form period averages, whose own estimate E(alpha) ~ alpha^2
+  says where it holds): the rate inside its regime, and where the regime begins.
 - mu(beta) at lam = 0.05, 0.2, 0.5, 2 (alpha = 0.1): the critical beta is the root of
   d mu/d beta (central differences, brentq) and beta_0 the root of mu(beta) - mu(0).
 """
@@ -22,6 +23,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..asymptotics import finite_ahat, homogenised_coefficients, semi_analytic_law
+from ..numerics import Params, solve
 from .derived import constant
 from .records import CheckRecord
 from .registry import check
@@ -142,8 +144,8 @@ def alpha_dependence_small_lam() -> CheckRecord:
     return CheckRecord(
         name="alpha_dependence_small_lam",
         claim="measurement: mu(alpha) at lam = 0.05 and 0.5 (beta = 1), alpha = 0.4 .. 0.025; the "
-        "relative change of mu over the last halving of alpha (no homogenised fixed-load "
-        "model exists in numerics to compare a limit with)",
+        "relative change of mu over the last halving of alpha (the limit itself: "
+        "alpha_limit_homogenised)",
         expected="a measurement (every solve within its tol)",
         expected_value=None,
         measured=max(changes),
@@ -151,6 +153,82 @@ def alpha_dependence_small_lam() -> CheckRecord:
         why=f"valid iff every solve's error estimate is below tol {SMALL_LAM_TOL:g}",
         passed=ok,
         evidence={"scenes": out},
+    )
+
+
+HOM_SCENES = ((2.0, 0.5), (0.5, 0.5), (0.5, 1.0), (0.05, 1.0), (0.05, 0.05), (0.01, 0.02))
+HOM_ALPHAS = (0.2, 0.1, 0.05, 0.025)
+HOM_REGIME = 0.25  # E(alpha) below this: inside the two-scale regime
+
+
+def _homogenised(lam: float, alpha: float, beta: float):
+    return solve(Params(lam, alpha, beta), tol=SMALL_LAM_TOL, model="homogenised")
+
+
+def _homogenised_scene(lam: float, beta: float) -> dict:
+    full = [solution(lam, a, beta, tol=SMALL_LAM_TOL) for a in HOM_ALPHAS]
+    hom = [_homogenised(lam, a, beta) for a in HOM_ALPHAS]
+    mu_h = hom[-1].mu  # alpha-independent (checked below); E(alpha) ~ alpha^2 is not
+    dev = np.array([abs(s.mu / mu_h - 1) for s in full])
+    est = np.array([h.error_estimate for h in hom])
+    inside = [i for i, e in enumerate(est) if e <= HOM_REGIME]
+    out = {
+        "lam": lam,
+        "beta": beta,
+        "alphas": list(HOM_ALPHAS),
+        "mu_full": [s.mu for s in full],
+        "mu_homogenised": mu_h,
+        "mu_homogenised_spread": float(np.ptp([h.mu for h in hom])),
+        "relative_deviation": list(dev),
+        "local_rates": list(local_slopes(HOM_ALPHAS, dev)),
+        "homogenised_estimate": list(est),
+        # E ~ alpha^2: the alpha where the two-scale estimate reaches 1
+        "alpha_two_scale_onset": float(HOM_ALPHAS[1] / math.sqrt(est[1])),
+        "full_error_estimates": [s.error_estimate for s in full],
+        "estimate_bounds_deviation": bool(np.all(dev <= est)),
+        "in_regime": [HOM_ALPHAS[i] for i in inside],
+    }
+    good = out["estimate_bounds_deviation"] and all(s.error_estimate <= SMALL_LAM_TOL for s in full)
+    if len(inside) >= 3:
+        a = [HOM_ALPHAS[i] for i in inside]
+        fit = fit_slope(a, dev[inside], x_label="alpha", y_label="|mu/mu_homogenised - 1|")
+        loc = local_slopes(a, dev[inside])
+        tol = 3 * fit.stderr + 0.5 * float(np.ptp(loc)) + 0.05
+        out.update(fit=fit.to_dict(), rate_tolerance=tol)
+        good &= abs(fit.slope - 2.0) <= tol
+    out["passed"] = bool(good)
+    return out
+
+
+@check("alpha_limit_homogenised", "full")
+def alpha_limit_homogenised() -> CheckRecord:
+    """mu(alpha) -> the homogenised (two-scale) mu as alpha -> 0, rate alpha^2 inside its regime; at small lam the regime starts at ever smaller alpha."""
+    scenes = [_homogenised_scene(lam, beta) for lam, beta in HOM_SCENES]
+    rated = [r for r in scenes if "fit" in r]
+    worst = max(rated, key=lambda r: abs(r["fit"]["slope"] - 2) / r["rate_tolerance"])
+    onset = {f"lam={r['lam']:g},beta={r['beta']:g}": r["alpha_two_scale_onset"] for r in scenes}
+    last = {f"lam={r['lam']:g},beta={r['beta']:g}": r["relative_deviation"][-1] for r in scenes}
+    rated_lams = ", ".join(f"{r['lam']:g}" for r in rated)
+    return CheckRecord(
+        name="alpha_limit_homogenised",
+        claim="full numerics against solve(model='homogenised') at (lam, beta) = "
+        f"{HOM_SCENES}, alpha = {HOM_ALPHAS}: |mu/mu_h - 1| -> 0 like alpha^2 where the "
+        "two-scale estimate E(alpha) <= 0.25, and E bounds the deviation at every alpha",
+        expected="2 (first neglected term O(alpha^2))",
+        expected_value=2.0,
+        measured=worst["fit"]["slope"],
+        tolerance=worst["rate_tolerance"],
+        why=(
+            "3 standard errors + half the spread of the local rates + 0.05 on the points with "
+            f"E <= {HOM_REGIME} (only lam = {rated_lams} have 3); "
+            f"relative deviation at alpha = {HOM_ALPHAS[-1]}: "
+            f"{ {k: round(v, 5) for k, v in last.items()} }; the two-scale regime starts at "
+            f"alpha ~ { ({k: round(v, 4) for k, v in onset.items()}) } (E = 1), shrinking with lam: "
+            "at small lam the alpha -> 0 limit is reached only for alpha << that onset, so lam -> 0 "
+            "at fixed alpha leaves the homogenised model"
+        ),
+        passed=all(r["passed"] for r in scenes),
+        evidence={"scenes": scenes, "regime_threshold": HOM_REGIME, "onset_alpha": onset},
     )
 
 

@@ -5,14 +5,10 @@
   divided out before the log-log fit, so the fitted slope and prefactor test the leading law.
 - large lam, pattern: mu = mu0 (1 + k beta^2/|c0|^2), k = D2/(4 D0) - L2/(28 L0) (13/448 as
   ahat -> 0), measured at fixed ahat and extrapolated in eps and Lambda.
-- small lam, smooth: h* = sqrt(2/27) lam^{1/2}, mu 2R/ell = 0.92604 lam^{1/2}
-  (``asymptotics.small_lambda``) and 1 - c = K_g lam^{1/2} with
-  K_g = (3/(2 sqrt 6)) (1/y1 - 1)^2 = 0.28121, y1 = (1+sqrt2)^{1/3} - (sqrt2-1)^{1/3}.
-  Derivation of K_g (here, from the same leading order): load balance on the contact,
-  int (c - x^2 + h) dx = 4/3 with h = lam^{1/2} eta(x) and d/dc (4/3) c^{3/2} = 2 at c = 1,
-  gives 1 - c = (lam^{1/2}/2) int_{-1}^{1} eta dx; with eta = y/sqrt6, x = (2 - 3y)/y^3,
-  int eta dx = (1/sqrt6) [3/y^2 - 6/y]_{1}^{y1} = 3 (1/y1 - 1)^2 / sqrt6 (the edge regions
-  carry O(lam) load). Each quantity is fitted as y/lam^{1/2} = K + K1 lam^{1/3} + K2 lam^{2/3}
+- small lam, smooth: h* = sqrt(2/27) lam^{1/2}, mu 2R/ell = 0.92604 lam^{1/2} and
+  1 - c = K_g lam^{1/2}, K_g = (3/(2 sqrt 6)) (1/y1 - 1)^2 = 0.28121 (load balance on the
+  contact with the same leading-order film), all three derived in ``asymptotics.small_lambda``.
+  Each quantity is fitted as y/lam^{1/2} = K + K1 lam^{1/3} + K2 lam^{2/3}
   (the first correction is slow: its measured exponent is 0.35 -> 1/3).
 - dry contact, beta >> 1, alpha -> 0: C = c + beta/2 = K beta^{1/4} + K1 beta^{-1/2},
   n = C^{1/2}/alpha, l_f = alpha (C/beta)^{1/2}, n l_f = C/beta^{1/2} (``asymptotics.dry_scaling``),
@@ -26,7 +22,7 @@ import math
 
 import numpy as np
 
-from ..asymptotics import finite_ahat
+from ..asymptotics import finite_ahat, small_lambda
 from ..numerics import dry_contact
 from .derived import constant
 from .records import CheckRecord
@@ -182,12 +178,6 @@ SMALL_LAMS = tuple(1e-2 * 4.0**-i for i in range(8))  # 1e-2 ... 6.1e-7
 SMALL_TOL = 1e-9
 
 
-def gap_prefactor() -> float:
-    """K_g in 1 - c ~ K_g lam^{1/2} (module docstring): (3/(2 sqrt 6)) (1/y1 - 1)^2."""
-    y1 = (1 + math.sqrt(2)) ** (1 / 3) - (math.sqrt(2) - 1) ** (1 / 3)
-    return 3 * (1 / y1 - 1) ** 2 / (2 * math.sqrt(6))
-
-
 @functools.cache
 def _small_lam_data() -> dict:
     sols = [solution(lam, 0.1, 0.0, tol=SMALL_TOL) for lam in SMALL_LAMS]
@@ -204,7 +194,7 @@ def _small_lam_record(which: str) -> CheckRecord:
     K = {
         "h_star": constant("small_lam_hstar_prefactor"),
         "mu": constant("small_lam_mu_prefactor"),
-        "gap": gap_prefactor(),
+        "gap": float(small_lambda.gap_prefactor()),
     }[which]
     expr = {
         "h_star": "sqrt(2/27)",
@@ -261,7 +251,7 @@ def small_lam_mu() -> CheckRecord:
 
 @check("small_lam_gap_prefactor", "quick")
 def small_lam_gap() -> CheckRecord:
-    """1 - c ~ 0.28121 lam^(1/2) (smooth, lam -> 0; prefactor derived here), correction fitted."""
+    """1 - c ~ 0.28121 lam^(1/2) (smooth, lam -> 0; asymptotics.small_lambda.gap_prefactor), correction fitted."""
     return _small_lam_record("gap")
 
 
