@@ -8,8 +8,16 @@ with the model's flux law and far-field closure T, W_tail (:mod:`.full_sommerfel
 initial guess is the Newton solution at a loose tolerance (``settings.bvp_guess_tol``) on
 its (coarse) mesh: solve_bvp
 then converges to its own discrete solution, so agreement with the Newton method at
-tight tolerance checks the discretisation, the Jacobian-free corrector and the mesh
-control, not the guess. The error estimate compares the solutions at tol and tol/10.
+tight tolerance checks the solver (its own collocation Newton and sparse LU), the mesh
+control and the error estimate, not the guess. It does not check the discretisation:
+solve_bvp's 3-stage Lobatto IIIA collocation is the Hermite-Simpson scheme (the same
+interval equation, and Lam' = p collocated is the Hermite load quadrature), so on one mesh
+both methods have the same discrete solution (measured: 1.3e-15 relative,
+``softlube verify --only mesh_order_bvp``). The error estimate compares the solutions at
+tol and tol/10.
+
+:func:`solve_bvp_on_mesh` is the fixed-mesh entry point (refinement disabled) used to
+measure the order (``numerics.fixed_mesh``).
 """
 
 from __future__ import annotations

@@ -35,6 +35,9 @@ stiffness (RK45's step is limited by |F_h| ~ lam h*/h^4 in thin films; the integ
 stops once it needs more than ``max_fev`` right-hand-side evaluations, and the message names
 the largest growth rate), blow-up for every bracketed h* (no bracket), and non-convergence
 of the inner or outer iteration.
+
+:func:`shoot_at_rtol` is the same nested solve at one fixed rtol (no refinement, no
+estimate), used to measure the method's order (``numerics.fixed_mesh``).
 """
 
 from __future__ import annotations

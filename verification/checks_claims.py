@@ -50,13 +50,14 @@ def claim1() -> CheckRecord:
     )
     ts, hl, sl = (_rec(n) for n in names)
     scenes = sl.evidence.get("scenes", {})
-    changes = {k: round(v["relative_change_last_halving"], 4) for k, v in scenes.items()}
+    changes = {k: round(float(v["relative_change_last_halving"]), 4) for k, v in scenes.items()}
     mus = {k: [round(m, 4) for m in v["mu"]] for k, v in scenes.items()}
     onset = {k: round(v, 4) for k, v in hl.evidence.get("onset_alpha", {}).items()}
     last = {
-        f"lam={r['lam']:g},beta={r['beta']:g}": round(r["relative_deviation"][-1], 4)
+        f"lam={r['lam']:g},beta={r['beta']:g}": round(float(r["relative_deviation"][-1]), 4)
         for r in hl.evidence.get("scenes", [])
     }
+    a_min = min(hl.evidence["scenes"][0]["alphas"]) if hl.evidence.get("scenes") else math.nan
     weak_everywhere = sl.passed and max(changes.values(), default=1.0) < 0.05
     return CheckRecord(
         name="claim1_alpha_independence",
@@ -70,7 +71,7 @@ def claim1() -> CheckRecord:
             f"mu(alpha) tends to the two-scale (homogenised) mu at every lam tested: at lam = 1e6 "
             f"like ahat^{ts.measured:.2f} (alpha_independence_two_scale), and against "
             f"solve(model='homogenised') like alpha^{hl.measured:.2f} inside its regime "
-            f"(alpha_limit_homogenised; deviation at alpha = 0.025: {last}). 'alpha << 1' is not "
+            f"(alpha_limit_homogenised; deviation at alpha = {a_min:g}: {last}). 'alpha << 1' is not "
             f"enough: the regime starts at alpha ~ {onset} (the homogenised estimate reaches 1), "
             "shrinking with lam, so at small lam mu still depends on alpha in the reachable range: "
             f"at beta = 1, alpha = 0.4 .. 0.025, mu = {mus}, relative change over the last halving "

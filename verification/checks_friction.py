@@ -157,7 +157,7 @@ def alpha_dependence_small_lam() -> CheckRecord:
 
 
 HOM_SCENES = ((2.0, 0.5), (0.5, 0.5), (0.5, 1.0), (0.05, 1.0), (0.05, 0.05), (0.01, 0.02))
-HOM_ALPHAS = (0.2, 0.1, 0.05, 0.025)
+HOM_ALPHAS = (0.2, 0.1, 0.05, 0.025, 0.0125)
 HOM_REGIME = 0.25  # E(alpha) below this: inside the two-scale regime
 
 
@@ -207,8 +207,14 @@ def alpha_limit_homogenised() -> CheckRecord:
     rated = [r for r in scenes if "fit" in r]
     worst = max(rated, key=lambda r: abs(r["fit"]["slope"] - 2) / r["rate_tolerance"])
     onset = {f"lam={r['lam']:g},beta={r['beta']:g}": r["alpha_two_scale_onset"] for r in scenes}
-    last = {f"lam={r['lam']:g},beta={r['beta']:g}": r["relative_deviation"][-1] for r in scenes}
+    last = {
+        f"lam={r['lam']:g},beta={r['beta']:g}": float(r["relative_deviation"][-1]) for r in scenes
+    }
     rated_lams = ", ".join(f"{r['lam']:g}" for r in rated)
+    finest = {
+        f"lam={r['lam']:g},beta={r['beta']:g}": round(float(r["local_rates"][-1]), 2)
+        for r in scenes
+    }
     return CheckRecord(
         name="alpha_limit_homogenised",
         claim="full numerics against solve(model='homogenised') at (lam, beta) = "
@@ -222,7 +228,8 @@ def alpha_limit_homogenised() -> CheckRecord:
             "3 standard errors + half the spread of the local rates + 0.05 on the points with "
             f"E <= {HOM_REGIME} (only lam = {rated_lams} have 3); "
             f"relative deviation at alpha = {HOM_ALPHAS[-1]}: "
-            f"{ {k: round(v, 5) for k, v in last.items()} }; the two-scale regime starts at "
+            f"{ {k: round(v, 5) for k, v in last.items()} }, local rate between the two smallest "
+            f"alpha {finest}; the two-scale regime starts at "
             f"alpha ~ { ({k: round(v, 4) for k, v in onset.items()}) } (E = 1), shrinking with lam: "
             "at small lam the alpha -> 0 limit is reached only for alpha << that onset, so lam -> 0 "
             "at fixed alpha leaves the homogenised model"
