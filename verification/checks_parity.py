@@ -49,7 +49,9 @@ def mirror_pair(params: Params, tol_a: float = TOL_A, tol_b: float = TOL_B) -> d
         "a": a,
         "b": b,
         "max_rel_difference": dev,
-        "distinct": a.nodes != b.nodes and a.iterations != b.iterations,
+        # different meshes or different iteration counts: not the same arithmetic (lam = 100,
+        # alpha = 0.5, beta = 2^-7: 1145 vs 955 nodes, both 14 iterations)
+        "distinct": a.nodes != b.nodes or a.iterations != b.iterations,
     }
 
 
