@@ -12,7 +12,7 @@ Components (each module has one job; all derivations are SymPy, cached, run on f
 - ``large_lambda``: the fixed-load law lam^2 L/(48|c|^{7/2}) = 1, mu 2R/ell = lam D/(8|c|^{1/2});
   power laws with exact prefactors and the beta^2 and Lambda^2 corrections.
 - ``dry_scaling``: dry contact at beta >> 1, alpha << 1 (continuum of parabolic patches).
-- ``small_lambda``: smooth lam -> 0 leading order h* and mu.
+- ``small_lambda``: smooth lam -> 0 leading order h*, mu and 1 - c.
 - ``constants``: ``constants_table(ahat=None)``, the JSON-ready table of all of them.
 
 Conventions: lam > 0 means the coating slides towards +x under a fixed cylinder (pressure
@@ -47,6 +47,7 @@ _EXPORTS = {
     "dry_predictions": "dry_scaling",
     "small_lam_hstar_prefactor": ("small_lambda", "hstar_prefactor"),
     "small_lam_mu_prefactor": ("small_lambda", "mu_prefactor"),
+    "small_lam_gap_prefactor": ("small_lambda", "gap_prefactor"),
 }
 _MODULES = (
     "averages",

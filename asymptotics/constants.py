@@ -107,6 +107,9 @@ def _base_table() -> dict:
     t["small_lam_mu_prefactor"] = _entry(
         small_lambda.mu_prefactor(), "smooth, lam -> 0: mu 2R/ell ~ K lam^(1/2) (leading order)"
     )
+    t["small_lam_gap_prefactor"] = _entry(
+        small_lambda.gap_prefactor(), "smooth, lam -> 0: 1 - c ~ K lam^(1/2) (leading order)"
+    )
     return t
 
 
