@@ -33,7 +33,7 @@ class Model:
         The flux law p' = F and its partial derivatives.
     wall_drag, shear_drag : (h, h_star, lam) -> ndarray
         Drag integrands: the moving-wall form and the cylinder's shear part.
-    pressure_tail : (x, c, h_star, params) -> (p, dp/dc, dp/dh_star)
+    pressure_tail : (x, c, h_star, params) -> (p, dp/dc, dp/dh_star)  (x a float or an array)
         The far-field pressure that closes the truncated domain.
     load_tail : (x_left, x_right, c, h_star, params) -> (W, dW/dc, dW/dh_star)
         int p dx beyond the truncated domain (None for an end: no tail there).

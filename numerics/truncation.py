@@ -119,11 +119,12 @@ def truncation_estimate(
         right = _extension(x[-1], x[-1] - x[-2], w * x[-1], params)
         left = -_extension(-x[0], x[1] - x[0], -w * x[0], params)[::-1]
         xw = np.concatenate([left, x, right])
+        # the far-field series on the added nodes, evaluated on the arrays at once
         pw = np.concatenate(
             [
-                [tail(t, cc, HH, params)[0] for t in left],
+                np.atleast_1d(tail(left, cc, HH, params)[0]),
                 p,
-                [tail(t, cc, HH, params)[0] for t in right],
+                np.atleast_1d(tail(right, cc, HH, params)[0]),
             ]
         )
         wide = system.on(xw)
