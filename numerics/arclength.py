@@ -207,11 +207,12 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage):
     z, s = z_p.copy(), s_p
     for it in range(1, max_iter + 1):
         sp = system.at(param.at(params, s))
-        if not sp.admissible(z):
+        r, state = sp.trial(z)  # the residual and h > 0 in one evaluation
+        if r is None:
             raise ConvergenceError(
                 "h <= 0 in arclength corrector", params=sp.params.to_dict(), stage=stage
             )
-        r, J = sp.residual(z)
+        J = sp.jacobian(state)
         rs = dr_ds(sp, z, param, r)
         g = float(np.dot(w * tz, z - z_p) + ts * (s - s_p))
         try:

@@ -49,9 +49,12 @@ from .model import Model
 from .params import Params
 
 __all__ = [
+    "Evaluation",
     "System",
+    "evaluate",
     "hermite_load",
     "interval_values",
+    "jacobian_of",
     "min_film",
     "pack",
     "residual_and_jacobian",
@@ -162,6 +165,19 @@ class System:
         """h > 0 at every node and Hermite midpoint."""
         return bool(min_film(self.mesh, z, self.params.lam, self.model) > 0.0)
 
+    def trial(self, z):
+        """(r, state) at z if z is admissible (h > 0 at nodes and midpoints), else
+        (None, None); ``jacobian(state)`` is the Jacobian there without re-evaluating."""
+        ev = evaluate(self.mesh, z, self.params, self.model)
+        if not ev.h_min > 0.0:
+            return None, None
+        return ev.r, ev
+
+    @staticmethod
+    def jacobian(state) -> Jacobian:
+        """The Jacobian at the point of a :meth:`trial` state."""
+        return jacobian_of(state)
+
     @staticmethod
     def solve(J: Jacobian, rhs):
         """J^-1 rhs by the bordered tridiagonal solve (LinAlgError if singular)."""
@@ -186,29 +202,57 @@ def residual_and_jacobian(
 ):
     """Residual r(z), shape (2n+3,) ordered like z (core rows, then the load), and the
     bordered :class:`~.bordered.Jacobian` (None when ``jacobian`` is False)."""
+    ev = evaluate(mesh, z, params, model)
+    return ev.r, (jacobian_of(ev) if jacobian else None)
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """The residual at z and what its Jacobian is assembled from (the interval values, the
+    far-field tails' partials), so that Newton's line search, which needs r and h > 0 at a
+    trial point, and the Jacobian at the accepted point share one evaluation."""
+
+    mesh: Mesh
+    r: np.ndarray
+    h_min: float
+    v: dict
+    tails: tuple
+
+
+def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD):
+    """The residual r(z) and the smallest film over nodes and Hermite midpoints, as an
+    :class:`Evaluation` (:func:`jacobian_of` assembles the Jacobian from it)."""
     lam = params.lam
     p, c, H = unpack(z)
     cc = z[-1]
     nn = p.size
     n = nn - 1
     d = mesh.d
-    v = interval_values(mesh, p, c, H, lam, model)
-    FL, FR, Fm = v["FL"], v["FR"], v["Fm"]
+    with np.errstate(all="ignore"):  # an inadmissible trial (h <= 0) is refused by h_min
+        v = interval_values(mesh, p, c, H, lam, model)
+        FL, FR, Fm = v["FL"], v["FR"], v["Fm"]
+        h_min = min(v["hL"].min(), v["hR"].min(), v["hm"].min())
+        r = np.empty(2 * nn + 1)
+        x0, xn = mesh.x[0], mesh.x[-1]
+        T0, T0c, T0h = model.pressure_tail(x0, cc, H[0], params)
+        Tn, Tnc, Tnh = model.pressure_tail(xn, cc, H[-1], params)
+        W, Wc, Wh = model.load_tail(x0, xn, cc, H[-1], params)
+        Q = hermite_load(mesh, p, FL, FR)
+        r[0] = p[0] - T0
+        r[1 : 2 * n + 1 : 2] = p[1:] - p[:-1] - d * (FL + 4.0 * Fm + FR) / 6.0
+        r[2 : 2 * n + 2 : 2] = H[1:] - H[:-1]
+        r[2 * n + 1] = p[-1] - Tn
+        r[-1] = Q.sum() + W - model.load
+    return Evaluation(mesh=mesh, r=r, h_min=float(h_min), v=v, tails=(T0c, T0h, Tnc, Tnh, Wc, Wh))
 
-    r = np.empty(2 * nn + 1)
-    x0, xn = mesh.x[0], mesh.x[-1]
-    T0, T0c, T0h = model.pressure_tail(x0, cc, H[0], params)
-    Tn, Tnc, Tnh = model.pressure_tail(xn, cc, H[-1], params)
-    W, Wc, Wh = model.load_tail(x0, xn, cc, H[-1], params)
-    Q = hermite_load(mesh, p, FL, FR)
-    r[0] = p[0] - T0
-    r[1 : 2 * n + 1 : 2] = p[1:] - p[:-1] - d * (FL + 4.0 * Fm + FR) / 6.0
-    r[2 : 2 * n + 2 : 2] = H[1:] - H[:-1]
-    r[2 * n + 1] = p[-1] - Tn
-    r[-1] = Q.sum() + W - model.load
-    if not jacobian:
-        return r, None
 
+def jacobian_of(ev: Evaluation) -> Jacobian:
+    """The bordered Jacobian at the point of the evaluation ``ev``."""
+    mesh, v = ev.mesh, ev.v
+    T0c, T0h, Tnc, Tnh, Wc, Wh = ev.tails
+    d = mesh.d
+    n = d.size
+    nn = n + 1
     FhL, FhR, Fhm = v["FhL"], v["FhR"], v["Fhm"]
     FHL, FHR, FHm = v["FHL"], v["FHR"], v["FHm"]
     pm_pi = 0.5 + d * FhL / 8.0
@@ -251,4 +295,4 @@ def residual_and_jacobian(
     l[2::2] += Q_pj
     l[1:-2:2] += Q_H
     l[N - 1] += Wh
-    return r, Jacobian(dl=dl, dd=dd, du=du, b=b, l=l, d=float(Q_c.sum() + Wc))
+    return Jacobian(dl=dl, dd=dd, du=du, b=b, l=l, d=float(Q_c.sum() + Wc))

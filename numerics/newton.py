@@ -8,7 +8,10 @@ system's scaled step size.
 
 The system is any object with ``residual(z, jacobian=True) -> (r, J)``,
 ``admissible(z) -> bool``, ``solve(J, rhs)``, ``step_size(dz, z) -> float`` and ``params``
-(see :class:`~.hermite_simpson.System`): Newton knows no physics.
+(see :class:`~.hermite_simpson.System`): Newton knows no physics. A system may also offer
+``trial(z) -> (r, state)`` ((None, None) where z is not admissible) and
+``jacobian(state) -> J``: then the admissibility check, the trial residual of the line search
+and the Jacobian at the accepted point share one evaluation (the same iterates as without).
 """
 
 from __future__ import annotations
@@ -55,9 +58,14 @@ def newton(
     sigma, t_min = settings.line_search_decrease, settings.line_search_min
     params = system.params
     z = z0.copy()
-    if not system.admissible(z):
+    if hasattr(system, "trial"):
+        trial, jacobian = system.trial, system.jacobian
+    else:
+        trial, jacobian = _Trial(system), _jacobian
+    r, state = trial(z)
+    if r is None:
         raise ConvergenceError("initial guess has h <= 0", params=params.to_dict(), stage=stage)
-    r, J = system.residual(z)
+    J = jacobian(state)
     rnorm = np.abs(r).max()
     step = np.inf
     for it in range(1, max_iter + 1):
@@ -92,9 +100,9 @@ def newton(
         while True:
             z_try = z + t * dz
             with np.errstate(all="ignore"):
-                ok = system.admissible(z_try)
+                r_try, state = trial(z_try)
+                ok = r_try is not None
                 if ok:
-                    r_try = system.residual(z_try, jacobian=False)[0]
                     rn_try = np.abs(r_try).max()
                     ok = np.isfinite(rn_try) and (
                         rn_try <= (1.0 - sigma * t) * rnorm or rn_try < settings.line_search_floor
@@ -112,8 +120,7 @@ def newton(
                 )
         step = t * system.step_size(dz, z)
         z = z_try
-        r, J = system.residual(z)
-        rnorm = np.abs(r).max()
+        r, J, rnorm = r_try, jacobian(state), rn_try
         if t == 1.0 and step < step_tol:
             return NewtonResult(z=z, iterations=it, residual=rnorm, step=step)
     raise ConvergenceError(
@@ -123,3 +130,21 @@ def newton(
         params=params.to_dict(),
         stage=stage,
     )
+
+
+class _Trial:
+    """trial(z) for a system without one, as Newton evaluated it before: admissible(z),
+    then the residual alone; the Jacobian is evaluated at the accepted point."""
+
+    def __init__(self, system):
+        self.system = system
+
+    def __call__(self, z):
+        if not self.system.admissible(z):
+            return None, None
+        return self.system.residual(z, jacobian=False)[0], (self.system, z)
+
+
+def _jacobian(state):
+    system, z = state
+    return system.residual(z)[1]
