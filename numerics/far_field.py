@@ -77,9 +77,14 @@ def pressure_tail(x: float, c: float, h_star: float, params: Params):
     """
     a, da_dc, da_dh = pressure_coefficients(c, h_star, params)
     u = 1.0 / x
-    p = sum(an * u**n for n, an in a.items())
-    dp_dc = sum(v * u**n for n, v in da_dc.items())
-    dp_dh = sum(v * u**n for n, v in da_dh.items())
+    un = {n: u**n for n in a}  # the powers once (a hot path: twice per residual)
+    p = dp_dc = dp_dh = 0
+    for n, an in a.items():
+        p = p + an * un[n]
+    for n, v in da_dc.items():
+        dp_dc = dp_dc + v * un[n]
+    for n, v in da_dh.items():
+        dp_dh = dp_dh + v * un[n]
     lam, beta = params.lam, params.beta
     if beta != 0.0:
         k, arg = params.k, params.k * x + params.phase
@@ -106,7 +111,13 @@ def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Pa
 
 def series_tail(coeffs: dict, x_left: float, x_right: float) -> float:
     """sum_n b_n [G_n(x_left) - G_n(x_right)]: both tails of sum_n b_n x^-n."""
-    return sum(bn * _tails(lambda x, n=n: _G(x, n), x_left, x_right) for n, bn in coeffs.items())
+    total = 0
+    for n, bn in coeffs.items():  # a loop, not lambdas and a generator (a hot path)
+        g = (0.0 if x_left is None else _G(x_left, n)) - (
+            0.0 if x_right is None else _G(x_right, n)
+        )
+        total = total + bn * g
+    return total
 
 
 def _osc4(x, params, amp):

@@ -187,13 +187,11 @@ class System:
     def step_size(dz, z) -> float:
         """Scaled size of a Newton step: the largest of |dp|/max|p|, |dc|/max(1, |c|) and
         |dh*|/h*."""
-        dp, _, dH = unpack(dz)
-        p, _, H = unpack(z)
-        sp = max(np.abs(p).max(), 1e-300)
+        sp = max(np.abs(z[0:-1:2]).max(), 1e-300)
         return max(
-            np.abs(dp).max() / sp,
+            np.abs(dz[0:-1:2]).max() / sp,
             abs(dz[-1]) / max(1.0, abs(z[-1])),
-            np.abs(dH).max() / max(abs(H[0]), 1e-300),
+            np.abs(dz[1:-1:2]).max() / max(abs(z[1]), 1e-300),
         )
 
 
@@ -223,13 +221,13 @@ def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMM
     """The residual r(z) and the smallest film over nodes and Hermite midpoints, as an
     :class:`Evaluation` (:func:`jacobian_of` assembles the Jacobian from it)."""
     lam = params.lam
-    p, c, H = unpack(z)
+    p, H = z[0:-1:2], z[1:-1:2]  # unpack without the broadcast view of c (a hot path)
     cc = z[-1]
     nn = p.size
     n = nn - 1
     d = mesh.d
     with np.errstate(all="ignore"):  # an inadmissible trial (h <= 0) is refused by h_min
-        v = interval_values(mesh, p, c, H, lam, model)
+        v = interval_values(mesh, p, np.full(nn, cc), H, lam, model)
         FL, FR, Fm = v["FL"], v["FR"], v["Fm"]
         h_min = min(v["hL"].min(), v["hR"].min(), v["hm"].min())
         r = np.empty(2 * nn + 1)
