@@ -39,7 +39,7 @@ from .mesh import Mesh
 from .model import Model
 from .params import Params
 
-__all__ = ["Forces", "cumulative_drag", "cumulative_lift", "forces"]
+__all__ = ["Forces", "cumulative_drag", "cumulative_lift", "forces", "friction"]
 
 
 @dataclass(frozen=True)
@@ -103,6 +103,19 @@ def forces(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMER
         lift=float(lift),
         mu=0.75 * float(drag),
     )
+
+
+def friction(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD) -> float:
+    """mu = 3 D/4 alone (wall form and its tail, as :func:`forces`), without the
+    cylinder-form parts and the lift: what the error estimates compare."""
+    lam = params.lam
+    p, H = z[0:-1:2], z[1:-1:2]
+    cc = z[-1]
+    v = interval_values(mesh, p, np.full(p.size, cc), H, lam, model)
+    Hl = H[:-1]
+    wall = [model.wall_drag(v[k], Hl, lam) for k in ("hL", "hm", "hR")]
+    drag = _simpson(mesh, wall).sum() + model.friction_tail(mesh.x[0], mesh.x[-1], cc, H[0], params)
+    return 0.75 * float(drag)
 
 
 def _cumulative(mesh, triple, left_tail):

@@ -45,7 +45,7 @@ from . import adaptation
 from .branch import BETA, LOG_LAM, Context, half_width, remesh, solve_on
 from .continuation import natural_continuation
 from .errors import ConvergenceError, NonUniqueSolutionError
-from .forces import cumulative_drag, cumulative_lift, forces
+from .forces import cumulative_drag, cumulative_lift, forces, friction
 from .full_sommerfeld import FULL_SOMMERFELD
 from .hermite_simpson import System, pack, unpack
 from .model import Model
@@ -79,9 +79,8 @@ def _kappa(tol: float, st: SolverSettings) -> float:
 
 
 def _scalars(system: System, z):
-    _, c, H = unpack(z)
-    f = forces(system.mesh, z, system.params, system.model)
-    return np.array([c[0], H[0], f.mu]), f
+    """(c, h*, mu): what the error estimate compares."""
+    return np.array([z[-1], z[1], friction(system.mesh, z, system.params, system.model)])
 
 
 def _follow_path(params: Params, lam0: float, ctx: Context):
@@ -211,11 +210,11 @@ def solve_newton(
     goal = st.estimate_safety * tol
     for rounds in range(1, st.max_refinements + 1):
         system, z = remesh(system, z, ctx, "mesh refinement", kappa=kappa, step_tol=step_tol)
-        q_f, f = _scalars(system, z)
+        q_f = _scalars(system, z)
         xc = system.mesh.x[::2]
         zc = adaptation.interpolate_solution(system, z, xc)
         sc, zc = solve_on(system.on(xc), zc, ctx, "Richardson coarse mesh", step_tol=step_tol)
-        q_c, _ = _scalars(sc, zc)
+        q_c = _scalars(sc, zc)
         err_mesh = float((np.abs(q_f - q_c) / 15.0 / relative_scale(q_f)).max())  # |Q_n - Q_n/2|/15
         trunc = truncation_estimate(system, z, step_tol=step_tol, settings=st)
         ctx.iterations += trunc.iterations
@@ -253,6 +252,7 @@ def solve_newton(
             stage="mesh refinement",
         )
     m = system.mesh
+    f = forces(m, z, params, model)
     p, c, H = unpack(z)
     h = model.film(p, m.g, c[0])
     kind, lam0 = attempts[len(retries)]

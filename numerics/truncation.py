@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .forces import forces
+from .forces import friction
 from .hermite_simpson import System, pack, unpack
 from .newton import newton
 from .params import Params
@@ -67,6 +67,8 @@ def _extension(x_end: float, d_last: float, x_far: float, params: Params) -> np.
     their own mesh error (mostly the Simpson error of the drag integrand ~ 2 lam/(3 x^2))
     is negligible against the truncation error being measured."""
     cap_pattern = np.inf if params.beta == 0.0 else params.alpha / 6.0  # 12 per period
+    # Python floats, not numpy scalars, in this loop of thousands of steps (same values)
+    x_end, d_last, x_far = float(x_end), float(d_last), float(x_far)
     out = []
     x = x_end
     while x < x_far:
@@ -79,8 +81,7 @@ def _extension(x_end: float, d_last: float, x_far: float, params: Params) -> np.
 
 
 def _scalars(system: System, z):
-    _, c, H = unpack(z)
-    return np.array([c[0], H[0], forces(system.mesh, z, system.params, system.model).mu])
+    return np.array([z[-1], z[1], friction(system.mesh, z, system.params, system.model)])
 
 
 def truncation_estimate(
