@@ -205,9 +205,13 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage):
     tol, max_iter = st.arc_corrector_tol, st.arc_corrector_iter
     params = system.params
     z, s = z_p.copy(), s_p
+    ahead = None  # the evaluation the line search made at the next iterate
     for it in range(1, max_iter + 1):
-        sp = system.at(param.at(params, s))
-        r, state = sp.trial(z)  # the residual and h > 0 in one evaluation
+        if ahead is None:
+            sp = system.at(param.at(params, s))
+            r, state = sp.trial(z)  # the residual and h > 0 in one evaluation
+        else:
+            sp, r, state = ahead
         if r is None:
             raise ConvergenceError(
                 "h <= 0 in arclength corrector", params=sp.params.to_dict(), stage=stage
@@ -230,9 +234,14 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage):
         dsv = (-g - float(np.dot(w * tz, a))) / denom
         dz = a + dsv * b
         t = 1.0
+        ahead = None
         while t > 1e-3:
             zt = z + t * dz
-            if system.at(param.at(params, s + t * dsv)).admissible(zt):
+            st_t = system.at(param.at(params, s + t * dsv))
+            with np.errstate(all="ignore"):
+                r_t, state_t = st_t.trial(zt)
+            if r_t is not None:
+                ahead = (st_t, r_t, state_t)  # the next iteration starts here
                 break
             t *= 0.5
         z, s = z + t * dz, s + t * dsv

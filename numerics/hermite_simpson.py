@@ -150,7 +150,11 @@ class System:
         return cls(make_mesh(x, params, model), params, model)
 
     def at(self, params: Params) -> System:
-        """The same mesh nodes at other parameters (the surface is re-evaluated)."""
+        """The same mesh nodes at other parameters (the surface is re-evaluated when the
+        pattern changes; it does not depend on lam)."""
+        p0 = self.params
+        if (params.alpha, params.beta, params.phase) == (p0.alpha, p0.beta, p0.phase):
+            return System(self.mesh, params, self.model)
         return System.build(self.mesh.x, params, self.model)
 
     def on(self, x) -> System:

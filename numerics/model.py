@@ -26,7 +26,8 @@ class Model:
     load : float
         The fixed load int p dx.
     surface, surface_slope : (x, params) -> ndarray
-        The cylinder profile g(x) without c, and g'(x).
+        The cylinder profile g(x) without c, and g'(x): geometry, independent of lam (a
+        mesh is reused across lam).
     film : (p, g, c) -> ndarray
         The film law h(p, g, c).
     flux : (h, h_star, lam) -> (F, dF/dh, dF/dh_star)
