@@ -39,7 +39,14 @@ from .mesh import Mesh
 from .model import Model
 from .params import Params
 
-__all__ = ["Forces", "cumulative_drag", "cumulative_lift", "forces", "friction"]
+__all__ = [
+    "Forces",
+    "cumulative_drag",
+    "cumulative_lift",
+    "forces",
+    "forces_and_cumulative",
+    "friction",
+]
 
 
 @dataclass(frozen=True)
@@ -84,12 +91,14 @@ def _simpson(mesh, triple):
     return mesh.d * (L + 4.0 * M + R) / 6.0
 
 
-def forces(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD) -> Forces:
+def forces(
+    mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD, _ig=None
+) -> Forces:
     """Integrate the forces of a discrete solution (truncated domain + far-field tails)."""
     _, c, H = unpack(z)
     xl, xr = mesh.x[0], mesh.x[-1]
     cc, hh = c[0], H[0]
-    ig = _integrands(mesh, z, params, model)
+    ig = _integrands(mesh, z, params, model) if _ig is None else _ig
     drag = _simpson(mesh, ig["wall"]).sum() + model.friction_tail(xl, xr, cc, hh, params)
     shear = _simpson(mesh, ig["shear"]).sum() + model.shear_tail(xl, xr, cc, hh, params)
     pres = _simpson(mesh, ig["pressure"]).sum() + model.pressure_drag_tail(xl, xr, cc, hh, params)
@@ -123,8 +132,21 @@ def _cumulative(mesh, triple, left_tail):
     return left_tail + np.concatenate([[0.0], np.cumsum(inc)])
 
 
-def cumulative_drag(
+def forces_and_cumulative(
     mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD
+) -> tuple[Forces, np.ndarray, np.ndarray]:
+    """:func:`forces`, :func:`cumulative_drag` and :func:`cumulative_lift` from one
+    evaluation of the integrands (what a returned Solution carries)."""
+    ig = _integrands(mesh, z, params, model)
+    return (
+        forces(mesh, z, params, model, _ig=ig),
+        cumulative_drag(mesh, z, params, model, _ig=ig),
+        cumulative_lift(mesh, z, params, model, _ig=ig),
+    )
+
+
+def cumulative_drag(
+    mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD, _ig=None
 ) -> np.ndarray:
     """D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds at the nodes (cylinder form).
 
@@ -134,7 +156,7 @@ def cumulative_drag(
     _, c, H = unpack(z)
     xl = mesh.x[0]
     cc, hh = c[0], H[0]
-    ig = _integrands(mesh, z, params, model)
+    ig = _integrands(mesh, z, params, model) if _ig is None else _ig
     left = model.shear_tail(xl, None, cc, hh, params) + model.pressure_drag_tail(
         xl, None, cc, hh, params
     )
@@ -142,11 +164,11 @@ def cumulative_drag(
 
 
 def cumulative_lift(
-    mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD
+    mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD, _ig=None
 ) -> np.ndarray:
     """L(x) = int_{-inf}^x p ds at the nodes; L(+inf) = 4/3 at fixed load."""
     _, c, H = unpack(z)
     xl = mesh.x[0]
     left = model.load_tail(xl, None, c[0], H[0], params)[0]
-    inc = _integrands(mesh, z, params, model)["hermite_load"]
+    inc = (_integrands(mesh, z, params, model) if _ig is None else _ig)["hermite_load"]
     return left + np.concatenate([[0.0], np.cumsum(inc)])

@@ -45,7 +45,7 @@ from . import adaptation
 from .branch import BETA, LOG_LAM, Context, half_width, remesh, solve_on
 from .continuation import natural_continuation
 from .errors import ConvergenceError, NonUniqueSolutionError
-from .forces import cumulative_drag, cumulative_lift, forces, friction
+from .forces import forces_and_cumulative, friction
 from .full_sommerfeld import FULL_SOMMERFELD
 from .hermite_simpson import System, pack, unpack
 from .model import Model
@@ -252,7 +252,7 @@ def solve_newton(
             stage="mesh refinement",
         )
     m = system.mesh
-    f = forces(m, z, params, model)
+    f, cum_drag, cum_lift = forces_and_cumulative(m, z, params, model)
     p, c, H = unpack(z)
     h = model.film(p, m.g, c[0])
     kind, lam0 = attempts[len(retries)]
@@ -282,7 +282,7 @@ def solve_newton(
         nodes=int(m.x.size),
         iterations=ctx.iterations,
         wall_s=time.perf_counter() - t0,
-        cumulative_drag_values=cumulative_drag(m, z, params, model),
-        cumulative_lift_values=cumulative_lift(m, z, params, model),
+        cumulative_drag_values=cum_drag,
+        cumulative_lift_values=cum_lift,
         path=path,
     )
