@@ -96,9 +96,6 @@ class SolverSettings:
     # -- meshes and refinement -----------------------------------------------------------
     n_pattern: int = 12
     """Nodes per pattern period everywhere the pattern matters (never aliased)."""
-    path_n_pattern: int = 12
-    """Nodes per pattern period on the continuation path (the target is re-solved on the
-    n_pattern floor)."""
     weak_pattern: float = 0.01
     """Where |beta|/2 < 0.01 h the pattern is a weak perturbation: half the floor."""
     far_spacing: float = 0.15
@@ -145,7 +142,6 @@ class SolverSettings:
             "arc_max_steps",
             "newton_max_iter",
             "n_pattern",
-            "path_n_pattern",
             "max_refinements",
             "max_nodes",
             "kappa_nodes",
