@@ -26,14 +26,15 @@ class Model:
     load : float
         The fixed load int p dx.
     surface, surface_slope : (x, params) -> ndarray
-        The cylinder profile g(x) without c, and g'(x).
+        The cylinder profile g(x) without c, and g'(x): geometry, independent of lam (a
+        mesh is reused across lam).
     film : (p, g, c) -> ndarray
         The film law h(p, g, c).
     flux : (h, h_star, lam) -> (F, dF/dh, dF/dh_star)
         The flux law p' = F and its partial derivatives.
     wall_drag, shear_drag : (h, h_star, lam) -> ndarray
         Drag integrands: the moving-wall form and the cylinder's shear part.
-    pressure_tail : (x, c, h_star, params) -> (p, dp/dc, dp/dh_star)
+    pressure_tail : (x, c, h_star, params) -> (p, dp/dc, dp/dh_star)  (x a float or an array)
         The far-field pressure that closes the truncated domain.
     load_tail : (x_left, x_right, c, h_star, params) -> (W, dW/dc, dW/dh_star)
         int p dx beyond the truncated domain (None for an end: no tail there).

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .forces import forces
+from .forces import friction
 from .hermite_simpson import System, pack, unpack
 from .newton import newton
 from .params import Params
@@ -67,6 +67,8 @@ def _extension(x_end: float, d_last: float, x_far: float, params: Params) -> np.
     their own mesh error (mostly the Simpson error of the drag integrand ~ 2 lam/(3 x^2))
     is negligible against the truncation error being measured."""
     cap_pattern = np.inf if params.beta == 0.0 else params.alpha / 6.0  # 12 per period
+    # Python floats, not numpy scalars, in this loop of thousands of steps (same values)
+    x_end, d_last, x_far = float(x_end), float(d_last), float(x_far)
     out = []
     x = x_end
     while x < x_far:
@@ -79,8 +81,7 @@ def _extension(x_end: float, d_last: float, x_far: float, params: Params) -> np.
 
 
 def _scalars(system: System, z):
-    _, c, H = unpack(z)
-    return np.array([c[0], H[0], forces(system.mesh, z, system.params, system.model).mu])
+    return np.array([z[-1], z[1], friction(system.mesh, z, system.params, system.model)])
 
 
 def truncation_estimate(
@@ -119,11 +120,12 @@ def truncation_estimate(
         right = _extension(x[-1], x[-1] - x[-2], w * x[-1], params)
         left = -_extension(-x[0], x[1] - x[0], -w * x[0], params)[::-1]
         xw = np.concatenate([left, x, right])
+        # the far-field series on the added nodes, evaluated on the arrays at once
         pw = np.concatenate(
             [
-                [tail(t, cc, HH, params)[0] for t in left],
+                np.atleast_1d(tail(left, cc, HH, params)[0]),
                 p,
-                [tail(t, cc, HH, params)[0] for t in right],
+                np.atleast_1d(tail(right, cc, HH, params)[0]),
             ]
         )
         wide = system.on(xw)
