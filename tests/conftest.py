@@ -1,5 +1,13 @@
-"""pytest configuration: floating-point errors raise, slow checks are opt-in, the
-reference panel is solved once per session, and the repository root is not a test package."""
+"""pytest configuration: floating-point errors raise, slow checks and sweeps are opt-in,
+the reference panel is solved once per session, and the repository root is not a test
+package.
+
+Three tiers: ``pytest`` (the fast suite, ~2 minutes on two cores), ``pytest --runslow``
+(adds the ``slow`` checks: fine meshes, small lam, the independent reference on the whole
+panel, a representative subset of the box grid; target ~10 minutes on two cores) and
+``pytest --runslow --runsweep`` (adds the ``sweep`` cases: the whole 126-case box grid, a
+parameter sweep rather than a test, ~20 minutes of CPU). ``--runsweep`` alone runs the
+sweep cases but still skips the slow ones."""
 
 from pathlib import Path
 
@@ -59,15 +67,23 @@ def pytest_configure(config):
 
 def pytest_addoption(parser):
     parser.addoption("--runslow", action="store_true", default=False, help="run slow checks")
+    parser.addoption(
+        "--runsweep",
+        action="store_true",
+        default=False,
+        help="run the sweep cases (the whole box grid)",
+    )
 
 
 def pytest_collection_modifyitems(config, items):
-    if config.getoption("--runslow"):
-        return
-    skip_slow = pytest.mark.skip(reason="slow check: run with --runslow")
+    skips = {
+        "slow": (config.getoption("--runslow"), "slow check: run with --runslow"),
+        "sweep": (config.getoption("--runsweep"), "sweep case: run with --runsweep"),
+    }
     for item in items:
-        if "slow" in item.keywords:
-            item.add_marker(skip_slow)
+        for mark, (enabled, reason) in skips.items():
+            if mark in item.keywords and not enabled:
+                item.add_marker(pytest.mark.skip(reason=reason))
 
 
 @pytest.fixture(autouse=True)
