@@ -9,7 +9,22 @@ initial guess is the Newton solution at a loose tolerance (``settings.bvp_guess_
 its (coarse) mesh: solve_bvp
 then converges to its own discrete solution, so agreement with the Newton method at
 tight tolerance checks the discretisation, the Jacobian-free corrector and the mesh
-control, not the guess. The error estimate compares the solutions at tol and tol/10.
+control, not the guess.
+
+The error estimate is the sum of two parts, as in :mod:`.full_solver`:
+
+- mesh: the change of (c, h*, mu) between solve_bvp at its tolerance and at 10x tighter
+  (relative, :mod:`.relative_error`);
+- far-field truncation: the approach of :mod:`.truncation` with solve_bvp as the solver.
+  The converged solution is extended to |x| <= w X for w in ``truncation.WIDENS`` (the
+  far-field nodes of ``truncation.extension_nodes``, the pressure series as the start there,
+  the interior nodes shared, so the interior collocation residuals are already below the
+  tolerance and solve_bvp refines only where the new nodes need it), re-solved at the same
+  tolerance, and err(X) = max_w SAFETY(w) |Q(w X) - Q(X)| / scale with SAFETY(w) =
+  1/(1 - w^-5). The domain is the Newton guess's, chosen for the guess's tolerance
+  (``settings.bvp_guess_tol``), so at a tighter tol its truncation can matter: where the
+  truncation part exceeds tol/2 the 2X solution becomes the solution and its own
+  truncation is estimated the same way (at most ``MAX_WIDENINGS`` times).
 """
 
 from __future__ import annotations
@@ -25,11 +40,14 @@ from .full_solver import solve_newton
 from .full_sommerfeld import FULL_SOMMERFELD
 from .model import Model
 from .params import Params
-from .relative_error import max_relative_error
+from .relative_error import max_relative_error, relative_errors
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
+from .truncation import ORDER, WIDENS, extension_nodes
 
-__all__ = ["solve_bvp_method"]
+__all__ = ["MAX_WIDENINGS", "solve_bvp_method"]
+
+MAX_WIDENINGS = 3  # the 2X solution replaces the solution at most this many times
 
 
 def _system(params: Params, model: Model, xa: float, xb: float, pg, dpg, Lg):
@@ -151,6 +169,36 @@ def _run(params, model, refs, x, y, k, tol, max_nodes):
     return res
 
 
+def _references(x, p):
+    """The spline reference (pg, pg', int pg) through nodal p on x (see :func:`_system`)."""
+    spline = CubicSpline(x, p)
+    return spline, spline.derivative(), spline.antiderivative()
+
+
+def _truncation(params, model, res, refs, bvp_tol, max_nodes):
+    """Relative truncation estimate of ``res`` (module docstring), the widest re-solve and
+    its references, and the solve_bvp iterations spent."""
+    c, H = res.p
+    x = res.x
+    p = res.y[0] + refs[0](x)
+    q = _scalars(res, params, model, refs[0])[:3]
+    rel = np.zeros(3)
+    iters = 0
+    for w in WIDENS:
+        right = extension_nodes(x[-1], x[-1] - x[-2], w * x[-1], params)
+        left = -extension_nodes(-x[0], x[1] - x[0], -w * x[0], params)[::-1]
+        tail = [model.pressure_tail(t, c, H, params)[0] for t in np.concatenate([left, right])]
+        xw = np.concatenate([left, x, right])
+        pw = np.concatenate([tail[: left.size], p, tail[left.size :]])
+        refs_w = _references(xw, pw)
+        wide = _run(params, model, refs_w, xw, np.zeros((2, xw.size)), res.p, bvp_tol, max_nodes)
+        iters += int(wide.niter)
+        safety = 1.0 / (1.0 - w**-ORDER)
+        q_w = _scalars(wide, params, model, refs_w[0])[:3]
+        rel = np.maximum(rel, safety * relative_errors(q, q_w))
+    return float(rel.max()), wide, refs_w, iters
+
+
 def solve_bvp_method(
     params: Params,
     tol: float = 1e-8,
@@ -163,8 +211,7 @@ def solve_bvp_method(
     max_nodes = settings.bvp_max_nodes
     guess = solve_newton(params, tol=settings.bvp_guess_tol, settings=settings, model=model)
     x = guess.x  # the loose-tolerance mesh: it resolves the pattern and the films
-    spline = CubicSpline(x, np.interp(x, guess.x, guess.p))
-    refs = (spline, spline.derivative(), spline.antiderivative())
+    refs = _references(x, guess.p)
     y = np.zeros((2, x.size))
     k = np.array([guess.c, guess.h_star])
     # solve_bvp's tol bounds the relative collocation residual, not the error in the
@@ -190,6 +237,24 @@ def solve_bvp_method(
             params=params.to_dict(),
             stage="solve_bvp refinement",
         )
+    # far-field truncation (module docstring); widen where it exceeds tol/2
+    for _ in range(MAX_WIDENINGS):
+        err_trunc, wide, refs_w, it = _truncation(params, model, res2, refs, bvp_tol, max_nodes)
+        iters += it
+        if err_trunc <= 0.5 * tol:
+            break
+        res2, refs = wide, refs_w
+        q2 = _scalars(res2, params, model, refs[0])
+    else:
+        raise ConvergenceError(
+            f"solve_bvp: far-field truncation {err_trunc:.2e} above tol/2 = {0.5 * tol:.1e} "
+            f"after {MAX_WIDENINGS} domain doublings (|x| <= {res2.x[-1]:g})",
+            residual=err_trunc,
+            iterations=iters,
+            params=params.to_dict(),
+            stage="solve_bvp truncation",
+        )
+    err += err_trunc  # the mesh and the far-field truncation errors add
     c2, H2, mu2, wall, shear, pres, lift, cum_drag, cum_lift = q2
     xs = res2.x
     ps = res2.y[0] + refs[0](xs)

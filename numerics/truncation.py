@@ -44,7 +44,7 @@ from .params import Params
 from .relative_error import relative_errors
 from .settings import DEFAULT_SETTINGS, SolverSettings
 
-__all__ = ["ORDER", "WIDENS", "TruncationEstimate", "truncation_estimate"]
+__all__ = ["ORDER", "WIDENS", "TruncationEstimate", "extension_nodes", "truncation_estimate"]
 
 WIDENS = (1.5, 2.0)  # the comparison domains are |x| <= w X for w in WIDENS
 ORDER = 5.0  # SAFETY(w) = 1/(1 - w^-ORDER) covers a truncation error decaying like X^-m, m >= 5
@@ -62,7 +62,7 @@ class TruncationEstimate:
     iterations: int
 
 
-def _extension(x_end: float, d_last: float, x_far: float, params: Params) -> np.ndarray:
+def extension_nodes(x_end: float, d_last: float, x_far: float, params: Params) -> np.ndarray:
     """Nodes from x_end (excluded) out to x_far > x_end > 0 (included), fine enough that
     their own mesh error (mostly the Simpson error of the drag integrand ~ 2 lam/(3 x^2))
     is negligible against the truncation error being measured."""
@@ -116,8 +116,8 @@ def truncation_estimate(
     rel = np.zeros(3)
     iterations = 0
     for w in widens:
-        right = _extension(x[-1], x[-1] - x[-2], w * x[-1], params)
-        left = -_extension(-x[0], x[1] - x[0], -w * x[0], params)[::-1]
+        right = extension_nodes(x[-1], x[-1] - x[-2], w * x[-1], params)
+        left = -extension_nodes(-x[0], x[1] - x[0], -w * x[0], params)[::-1]
         xw = np.concatenate([left, x, right])
         pw = np.concatenate(
             [
