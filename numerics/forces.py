@@ -19,6 +19,21 @@ so it is negative for lam > 0. softlube reports the positive coefficient
 The wall form has no cancellation between a large pattern slope and the pressure, so it
 is the one used for ``mu``; the cylinder-form parts are kept for their physical split
 (shear on the cylinder, horizontal projection of the pressure on its patterned surface).
+
+Only the wall form is under error control. ``drag_shear`` and ``drag_pressure`` are
+uncontrolled diagnostics: they are integrated by the same Simpson rule on the solver's
+mesh, which is adapted to the solution and the wall-form integrand, not to h_top' p, whose
+pattern part (slope amplitude beta pi/(2 alpha)) is large and cancels against the shear
+part; no estimate covers them. Their sum should equal ``drag`` (the total derivative
+vanishes), and the measured miss |drag_shear + drag_pressure - drag| / drag is (Newton on
+the reference panel plus lam = 1000, alpha = 0.6, beta = 4, ``python
+benchmarks/drag_split.py``): 2.0e-7 to 1.8e-6 at tol 1e-6, 3.1e-9 to 9.8e-8 at tol 1e-8,
+3.9e-11 to 1.4e-9 at tol 1e-10 (0.4 to 14 tol; 1.2 to 360 times the error estimate), and
+1.35e-4 at lam = 1e-3, alpha = 0.02, beta = -8.71, tol 1e-6 (pattern slope amplitude
+684; found by Hypothesis, tests/test_properties.py). The miss bounds their error only
+from below (one of the two is off by at least half the miss less drag's own error), it is
+not an estimate of it.
+
 Lift is int p dx (= 4/3 at fixed load).
 
 The drag integrals use Simpson's rule on each interval with the Hermite midpoint values
@@ -113,7 +128,8 @@ def _cumulative(mesh, triple, left_tail):
 def cumulative_drag(
     mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD
 ) -> np.ndarray:
-    """D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds at the nodes (cylinder form).
+    """D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds at the nodes (cylinder form;
+    uncontrolled like ``drag_shear`` and ``drag_pressure``, see the module docstring).
 
     The local integrand is the traction on the cylinder, so this is the physical
     accumulation of drag along the contact; D(+inf) = drag.

@@ -2,8 +2,9 @@
 the rest of the grid behind --runsweep (a parameter sweep, not a test).
 
 The registry's BOX_GRID (as in benchmarks/box_sweep.py): 7 lam x 3 alpha x 3 beta x 2
-phases = 126 cases at tol 1e-8. The whole grid costs ~20 minutes of CPU (the lam = 1e-3
-cases 5-18 s each, measured at load 6.5), so ``--runslow`` runs only ``SUBSET``: one case
+phases = 126 cases at tol 1e-8. The whole grid dominated ``--runslow`` (126 of its 139
+tests; the lam = 1e-3 cases cost 4.6-18 s of CPU each, 21-81 s of wall at load 6.5), so
+``--runslow`` runs only ``SUBSET`` (0.1-9.6 s of CPU per case, 22 s in all): one case
 per lam level, the alpha, beta and phase levels assigned by seeded random permutations
 (seed 12, numpy's default_rng; each factor's sequence starts with a full permutation of its
 levels, so every level of every factor occurs at least once). The seed was fixed before the
