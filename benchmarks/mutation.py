@@ -284,7 +284,7 @@ MUTANTS = [
         "numerics/adaptation.py",
         "n += n % 2",
         "n += 0",
-        CORE,
+        ["tests/test_richardson_mesh.py", *CORE],
         "mesh index: odd interval counts allowed (Richardson coarsening)",
     ),
     (
