@@ -73,10 +73,14 @@ def flux(h, theta, H, lam):
     return F, Fh, Ft, FH
 
 
-def fischer_burmeister(a, b):
-    """phi(a, b) = a + b - sqrt(a^2 + b^2) and an element of its generalised gradient
-    (at a = b = 0 the one of the direction (1, 1))."""
-    r = np.hypot(a, b)
+def fischer_burmeister(a, b, eps=0.0):
+    """phi(a, b) = a + b - sqrt(a^2 + b^2 + 2 eps^2) and an element of its generalised
+    gradient (at a = b = 0, eps = 0 the one of the direction (1, 1)).
+
+    eps = 0 is the Fischer-Burmeister function (phi = 0 <=> complementarity); eps > 0 (a
+    number or an array like a) is its smoothing, phi = 0 <=> a, b > 0 and a b = eps^2: a
+    continuation device only (the solver ends every solve at eps = 0)."""
+    r = np.sqrt(a * a + b * b + 2.0 * np.square(eps))
     safe = np.where(r > 0.0, r, 1.0)
     da = np.where(r > 0.0, 1.0 - a / safe, 1.0 - math.sqrt(0.5))
     db = np.where(r > 0.0, 1.0 - b / safe, 1.0 - math.sqrt(0.5))

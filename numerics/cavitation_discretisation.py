@@ -155,10 +155,19 @@ def min_film(mesh: Mesh, z: np.ndarray, lam: float) -> float:
 
 
 def residual_and_jacobian(
-    mesh: Mesh, z: np.ndarray, params: Params, p_cav: float, P_s: float, jacobian: bool = True
+    mesh: Mesh,
+    z: np.ndarray,
+    params: Params,
+    p_cav: float,
+    P_s: float,
+    jacobian: bool = True,
+    smoothing=None,
 ):
     """Residual (ordered: BC_L, FBn_0, per interval [HS, FBm, copy, FBn], BC_R, load) and
-    the bordered :class:`CavJacobian` (None when ``jacobian`` is False)."""
+    the bordered :class:`CavJacobian` (None when ``jacobian`` is False).
+
+    ``smoothing``: None (the exact complementarity) or a pair (eps at the nodes, eps at the
+    midpoints) of the smoothed Fischer-Burmeister function (a continuation device)."""
     lam = params.lam
     p, th, H, m, c = unpack(z)
     n = p.size - 1
@@ -172,8 +181,9 @@ def residual_and_jacobian(
     Wl, Wlc, Wlh = load_tail(x0, None, c, H[0], params)
     rt = right_tails(xn, c, H[-1], params, p_cav)
     Q = d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0
-    fbn, fbn_a, fbn_b = fischer_burmeister((p - p_cav) / P_s, 1.0 - th)
-    fbm, fbm_a, fbm_b = fischer_burmeister((pm - p_cav) / P_s, 1.0 - m)
+    e_n, e_m = (0.0, 0.0) if smoothing is None else smoothing
+    fbn, fbn_a, fbn_b = fischer_burmeister((p - p_cav) / P_s, 1.0 - th, e_n)
+    fbm, fbm_a, fbm_b = fischer_burmeister((pm - p_cav) / P_s, 1.0 - m, e_m)
 
     N = 4 * n + 3
     r = np.empty(N + 1)

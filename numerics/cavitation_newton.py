@@ -38,14 +38,27 @@ __all__ = ["CavProblem", "adapted_nodes", "interpolate", "newton"]
 
 @dataclass(frozen=True)
 class CavProblem:
-    """One fixed-parameter discrete problem: parameters, cavitation pressure, FB scale."""
+    """One fixed-parameter discrete problem: parameters, cavitation pressure, FB scale, and
+    the smoothing eps of the Fischer-Burmeister rows (0: exact), applied at the nodes and
+    midpoints with |x| <= x_smooth only (outside, near the ambient far field where
+    p -> 0 = p_cav, a smoothed row would cavitate the inlet film)."""
 
     params: Params
     p_cav: float
     P_s: float
+    eps: float = 0.0
+    x_smooth: float = 0.0
 
     def residual(self, mesh, z, jacobian=True):
-        return residual_and_jacobian(mesh, z, self.params, self.p_cav, self.P_s, jacobian)
+        sm = None
+        if self.eps > 0.0:
+            sm = (
+                self.eps * (np.abs(mesh.x) <= self.x_smooth),
+                self.eps * (np.abs(mesh.xm) <= self.x_smooth),
+            )
+        return residual_and_jacobian(
+            mesh, z, self.params, self.p_cav, self.P_s, jacobian, smoothing=sm
+        )
 
 
 def _scaled_step(dz, z):

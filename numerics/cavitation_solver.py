@@ -38,6 +38,12 @@ from .solution import Solution
 __all__ = ["CavitationSolution", "solve_cavitation"]
 
 LAM_RIGID = 100.0
+#: smoothing of the Fischer-Burmeister rows along the start and the continuation path
+#: (zones are born, merge and move there); the target is then solved at eps = EPS_PATH/10,
+#: /100, ... and finally exactly (eps = 0)
+EPS_PATH = 1e-3
+EPS_FLOOR = 1e-8  # the ladder's last smoothed level before eps = 0
+EPS_RESTART = 1e-5  # the ladder's start when an exact solve from a carried state fails
 RICHARDSON_DIVISOR = 3.0  # 2^q - 1 with the order q = 2 that switching intervals keep
 
 
@@ -104,9 +110,12 @@ class _Path:
     def __init__(self, p_cav: float, kappa: float, settings: SolverSettings):
         self.p_cav, self.kappa, self.iterations = p_cav, kappa, 0
         self.settings, self.x_hat = settings, settings.x_hat
+        self.eps = EPS_PATH
 
     def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
-        prob = CavProblem(params, self.p_cav, _P_scale(z))
+        c = unpack(z)[4]
+        x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
+        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s)
         z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
         self.iterations += it
         return m, z
@@ -158,6 +167,40 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         m, z, s, cur = m1, z1, s_new, pnew
         ds = math.copysign(min(2 * abs(ds), 0.5), s_end - s)
     return m, z, cur
+
+
+def _unsmooth(path: _Path, m, z, params: Params, stage: str, step_tol: float = 1e-9):
+    """From the path's smoothing eps down to the exact complementarity (eps = 0) on the
+    mesh m (not re-adapted: the smoothed fronts sharpen as eps falls, and an indicator
+    adapted to each of them only piles nodes onto fronts that move on), eps /3 per level
+    below EPS_FLOOR to 0. At lam = 5, alpha = 0.1, beta = 1 (7685 nodes): 139 Newton
+    iterations from eps = 1e-3 to 0, where a factor 10 per level stalls at eps = 1e-5."""
+    while path.eps > 0.0:
+        path.eps = 0.0 if path.eps < EPS_FLOOR else path.eps / 3.0
+        # a smoothed level is only the next level's start: a loose step tolerance (at
+        # lam = 0.005, beta = 0 a level's steps stay at ~1e-6 with the residual at 7e-15)
+        tol_level = step_tol if path.eps == 0.0 else 1e-6
+        m, z = path.solve(m, z, params, stage, step_tol=tol_level, max_iter=60)
+    return m, z
+
+
+def _exact_on(path: _Path, m, z, params: Params, stage: str, step_tol: float):
+    """Solve the exact problem on the mesh m from the state z (carried from another mesh);
+    if semismooth Newton fails from there, go down the smoothing ladder from EPS_RESTART."""
+    path.eps = 0.0
+    try:
+        return path.solve(m, z, params, stage, step_tol=step_tol, max_iter=40)
+    except ConvergenceError:
+        path.eps = EPS_RESTART
+        m, z = path.solve(m, z, params, stage, step_tol=1e-6, max_iter=60)
+        return _unsmooth(path, m, z, params, stage, step_tol=step_tol)
+
+
+def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, step_tol: float):
+    X = _half_width(unpack(z)[4], params.beta, path.x_hat)
+    x_new = adapted_nodes(m, z, params, kappa, X, path.settings)
+    m2, z2 = interpolate(m, z, params, x_new)
+    return _exact_on(path, m2, z2, params, stage, step_tol)
 
 
 def _forces(m, z, params: Params, p_cav: float):
@@ -259,16 +302,15 @@ def solve_cavitation(
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < lam0:
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
+    m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
     kappa = (2880.0 * tol / 2000.0) ** 0.2
     step_tol = min(1e-11, 1e-3 * tol)
     err = math.inf
     for _ in range(max_refinements):
-        m, z = path.remesh(
-            m, z, params, "cavitation mesh refinement", kappa=kappa, step_tol=step_tol
-        )
+        m, z = _remesh_exact(path, m, z, params, "cavitation mesh refinement", kappa, step_tol)
         q_f = _scalars(m, z, params, p_cav)
         mc, zc = interpolate(m, z, params, m.x[::2])
-        mc, zc = path.solve(mc, zc, params, "cavitation Richardson coarse mesh", step_tol=step_tol)
+        mc, zc = _exact_on(path, mc, zc, params, "cavitation Richardson coarse mesh", step_tol)
         q_c = _scalars(mc, zc, params, p_cav)
         scale = np.array([max(abs(q_f[0]), abs(q_f[1])), abs(q_f[1]), abs(q_f[2])])
         err = float((np.abs(q_f - q_c) / RICHARDSON_DIVISOR / scale).max())

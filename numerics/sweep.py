@@ -55,7 +55,7 @@ import numpy as np
 from .errors import ConvergenceError
 from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
-from .solve import METHODS, MODELS, TOL_RANGE, solve
+from .solve import METHODS, MODELS, OWN_SOLVER_MODELS, TOL_RANGE, solve
 from .sweep_store import SweepStore, point_key
 
 __all__ = ["Grid", "InlineExecutor", "SweepResult", "load_dataframe", "load_records", "sweep"]
@@ -333,8 +333,9 @@ def sweep(
         raise ValueError(f"along must be 'lam' or 'beta', got {along!r}")
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {', '.join(MODELS)}, got {model!r}")
+    models = [*MODELS, *OWN_SOLVER_MODELS]
+    if model not in models:
+        raise ValueError(f"model must be one of {', '.join(models)}, got {model!r}")
     if not isinstance(settings, SolverSettings):
         raise TypeError(f"settings must be a SolverSettings, got {type(settings).__name__}")
     if workers is not None and (

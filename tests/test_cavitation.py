@@ -15,8 +15,8 @@ from softlube.numerics import cavitation_discretisation as cd
 from softlube.numerics.mesh import make_mesh
 
 
-@pytest.mark.parametrize("p_cav", [0.0, -0.05])
-def test_jacobian_matches_finite_differences(p_cav):
+@pytest.mark.parametrize(("p_cav", "eps"), [(0.0, 0.0), (-0.05, 0.0), (0.0, 0.05)])
+def test_jacobian_matches_finite_differences(p_cav, eps):
     # a generic state: every complementarity pair away from (0, 0), the right end ruptured
     # (p_cav = 0: T(x_n) < 0) or full (p_cav = -0.05 < T(x_n) = -8e-5)
     P = n.Params(2.0, 0.3, 0.4, 0.2)
@@ -30,7 +30,10 @@ def test_jacobian_matches_finite_differences(p_cav):
         1 - 0.3 * rng.random(x.size - 1),
         0.3,
     )
-    J = cd.residual_and_jacobian(m, z, P, p_cav, 0.7)[1].to_dense()
+    # eps > 0: the smoothed Fischer-Burmeister rows of the continuation path (here on the
+    # nodes and midpoints with |x| < 10 only, as the solver's window does)
+    sm = None if eps == 0.0 else (eps * (np.abs(m.x) < 10), eps * (np.abs(m.xm) < 10))
+    J = cd.residual_and_jacobian(m, z, P, p_cav, 0.7, smoothing=sm)[1].to_dense()
     Jfd = np.empty_like(J)
     for k in range(z.size):
         e = 1e-7 * max(1.0, abs(z[k]))
@@ -38,8 +41,8 @@ def test_jacobian_matches_finite_differences(p_cav):
         zp[k] += e
         zm[k] -= e
         Jfd[:, k] = (
-            cd.residual_and_jacobian(m, zp, P, p_cav, 0.7, False)[0]
-            - cd.residual_and_jacobian(m, zm, P, p_cav, 0.7, False)[0]
+            cd.residual_and_jacobian(m, zp, P, p_cav, 0.7, False, smoothing=sm)[0]
+            - cd.residual_and_jacobian(m, zm, P, p_cav, 0.7, False, smoothing=sm)[0]
         ) / (2 * e)
     # central differences at e = 1e-7: measured max error 3.3e-7 against max |J| = 4.8e2
     assert np.abs(J - Jfd).max() < 1e-8 * np.abs(J).max() * 1e2
