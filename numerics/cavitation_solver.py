@@ -12,8 +12,8 @@ Solves the Elrod-Adams problem of :mod:`numerics.cavitation` with the discretisa
    log lam (secant predictor, step halving; the mesh is re-adapted after every step);
 3. refine: equidistribute the indicator, re-solve, and estimate the error by Richardson
    against the every-other-node mesh; shrink the spacing until the estimate <= tol/2.
-   The estimate divides by 2^2 - 1 = 3, not 15: intervals that hold a rupture or
-   reformation point lose order (measured orders in tests/test_cavitation.py).
+   The estimate divides by 2^1 - 1 = 1, not 15: intervals that hold a rupture or
+   reformation point lose order (measured: see RICHARDSON_DIVISOR).
 """
 
 from __future__ import annotations
@@ -43,8 +43,14 @@ LAM_RIGID = 100.0
 #: /100, ... and finally exactly (eps = 0)
 EPS_PATH = 1e-3
 EPS_FLOOR = 1e-8  # the ladder's last smoothed level before eps = 0
-EPS_RESTART = 1e-5  # the ladder's start when an exact solve from a carried state fails
-RICHARDSON_DIVISOR = 3.0  # 2^q - 1 with the order q = 2 that switching intervals keep
+EPS_RESTART = EPS_PATH  # the ladder start when an exact solve from a carried state fails
+#: 2^q - 1 with q = 1. Measured on fixed meshes (benchmarks/cavitation_order.py: the tol-1e-6
+#: mesh of lam = 1000, alpha = 0.1, beta = 0 with every interval split in 1, 2, 4, 8):
+#: observed orders 1.52/1.76 (c), 1.69/1.81 (h*), 0.73/1.61 (mu), and between splits 4
+#: and 8 the differences of c and mu change sign: the interval holding the rupture point
+#: gives an error that is not a clean power of the spacing. q = 1 is the lowest order seen
+#: (rounded up from 0.73 only because that pair's differences are at 1.8e-9 relative).
+RICHARDSON_DIVISOR = 1.0
 
 
 @dataclass(frozen=True)

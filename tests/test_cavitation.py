@@ -132,3 +132,40 @@ def test_small_lam_tends_to_the_dry_contact():
         slope = np.log10(a / b)
         assert 0.35 < slope < 0.75
     assert c2 < 0.03 and p2 < 0.05
+
+
+@pytest.fixture(scope="module")
+def patterned():
+    # the scene that stalled before the smoothed continuation ("continuation in lam stalled
+    # at lam = 95.05"); several minutes on a loaded core
+    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-6, model="cavitation")
+
+
+@pytest.mark.slow
+def test_patterned_solve_has_several_zones_and_complementarity(patterned):
+    s = patterned
+    th, p = s.theta, s.p
+    assert s.error_estimate <= 0.5e-6 and s.load == pytest.approx(4 / 3, abs=1e-9)
+    # the pattern's trough at the exit opens its own zone ahead of the exit cavity
+    assert len(s.cavitated_zones) >= 2 and s.cavitated_zones[-1][1] == np.inf
+    full = th > 1 - 1e-12
+    assert np.all(th <= 1 + 1e-12) and np.all(th > 0)
+    # complementarity to Newton's precision: p = p_cav where theta < 1, theta = 1 where p > 0
+    assert np.abs(p[~full]).max() < 1e-10 * np.abs(p).max()
+    assert np.all(full[p > 1e-8 * np.abs(p).max()])
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="interior zones carry the scheme's flux defect (open)")
+def test_patterned_interior_zone_conserves_mass(patterned):
+    # In a cavity the flux is Couette, theta h = h*. The zone that reaches the right far
+    # field has it to 3.0e-5 (its end row pins the zone's flux); the interior zone
+    # (0.746, 0.803) of this scene does not: measured max |theta h/h* - 1| = 0.54 on the
+    # path's 7685-node mesh at eps = 0 (the node complementarity leaves the zone's flux
+    # F = f free, set by the rupture interval; see cavitation_discretisation). Mass is
+    # conserved when this holds to the discretisation's order; it does not yet.
+    s = patterned
+    cav = s.theta < 1 - 1e-12
+    x0, x1 = s.cavitated_zones[0]
+    sel = cav & (s.x >= x0) & (s.x <= x1)
+    assert np.abs(s.h[sel] * s.theta[sel] / s.h_star - 1).max() < 1e-3
