@@ -292,6 +292,8 @@ def solve_cavitation(
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
     path = _Path(p_cav, (2880.0 * max(tol, 1e-5) / 2000.0) ** 0.2, settings)
+    if params.beta == 0.0:  # one exit cavity: the exact rows follow the path (tested)
+        path.eps = 0.0
     x_hat, max_nodes = settings.x_hat, settings.max_nodes
     lam0 = max(params.lam, LAM_RIGID)
     x, p, th, Hs, c = _rigid_start(lam0, x_hat)
