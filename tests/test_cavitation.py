@@ -15,8 +15,8 @@ from softlube.numerics import cavitation_discretisation as cd
 from softlube.numerics.mesh import make_mesh
 
 
-@pytest.mark.parametrize("p_cav", [0.0, -0.05])
-def test_jacobian_matches_finite_differences(p_cav):
+@pytest.mark.parametrize(("p_cav", "eps"), [(0.0, 0.0), (-0.05, 0.0), (0.0, 0.05)])
+def test_jacobian_matches_finite_differences(p_cav, eps):
     # a generic state: every complementarity pair away from (0, 0), the right end ruptured
     # (p_cav = 0: T(x_n) < 0) or full (p_cav = -0.05 < T(x_n) = -8e-5)
     P = n.Params(2.0, 0.3, 0.4, 0.2)
@@ -30,7 +30,10 @@ def test_jacobian_matches_finite_differences(p_cav):
         1 - 0.3 * rng.random(x.size - 1),
         0.3,
     )
-    J = cd.residual_and_jacobian(m, z, P, p_cav, 0.7)[1].to_dense()
+    # eps > 0: the smoothed Fischer-Burmeister rows of the continuation path (here on the
+    # nodes and midpoints with |x| < 10 only, as the solver's window does)
+    sm = None if eps == 0.0 else (eps * (np.abs(m.x) < 10), eps * (np.abs(m.xm) < 10))
+    J = cd.residual_and_jacobian(m, z, P, p_cav, 0.7, smoothing=sm)[1].to_dense()
     Jfd = np.empty_like(J)
     for k in range(z.size):
         e = 1e-7 * max(1.0, abs(z[k]))
@@ -38,8 +41,8 @@ def test_jacobian_matches_finite_differences(p_cav):
         zp[k] += e
         zm[k] -= e
         Jfd[:, k] = (
-            cd.residual_and_jacobian(m, zp, P, p_cav, 0.7, False)[0]
-            - cd.residual_and_jacobian(m, zm, P, p_cav, 0.7, False)[0]
+            cd.residual_and_jacobian(m, zp, P, p_cav, 0.7, False, smoothing=sm)[0]
+            - cd.residual_and_jacobian(m, zm, P, p_cav, 0.7, False, smoothing=sm)[0]
         ) / (2 * e)
     # central differences at e = 1e-7: measured max error 3.3e-7 against max |J| = 4.8e2
     assert np.abs(J - Jfd).max() < 1e-8 * np.abs(J).max() * 1e2
@@ -129,3 +132,40 @@ def test_small_lam_tends_to_the_dry_contact():
         slope = np.log10(a / b)
         assert 0.35 < slope < 0.75
     assert c2 < 0.03 and p2 < 0.05
+
+
+@pytest.fixture(scope="module")
+def patterned():
+    # the scene that stalled before the smoothed continuation ("continuation in lam stalled
+    # at lam = 95.05"); several minutes on a loaded core
+    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-6, model="cavitation")
+
+
+@pytest.mark.slow
+def test_patterned_solve_has_several_zones_and_complementarity(patterned):
+    s = patterned
+    th, p = s.theta, s.p
+    assert s.error_estimate <= 0.5e-6 and s.load == pytest.approx(4 / 3, abs=1e-9)
+    # the pattern's trough at the exit opens its own zone ahead of the exit cavity
+    assert len(s.cavitated_zones) >= 2 and s.cavitated_zones[-1][1] == np.inf
+    full = th > 1 - 1e-12
+    assert np.all(th <= 1 + 1e-12) and np.all(th > 0)
+    # complementarity to Newton's precision: p = p_cav where theta < 1, theta = 1 where p > 0
+    assert np.abs(p[~full]).max() < 1e-10 * np.abs(p).max()
+    assert np.all(full[p > 1e-8 * np.abs(p).max()])
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="interior zones carry the scheme's flux defect (open)")
+def test_patterned_interior_zone_conserves_mass(patterned):
+    # In a cavity the flux is Couette, theta h = h*. The zone that reaches the right far
+    # field has it to 3.0e-5 (its end row pins the zone's flux); the interior zone
+    # (0.746, 0.803) of this scene does not: measured max |theta h/h* - 1| = 0.54 on the
+    # path's 7685-node mesh at eps = 0 (the node complementarity leaves the zone's flux
+    # F = f free, set by the rupture interval; see cavitation_discretisation). Mass is
+    # conserved when this holds to the discretisation's order; it does not yet.
+    s = patterned
+    cav = s.theta < 1 - 1e-12
+    x0, x1 = s.cavitated_zones[0]
+    sel = cav & (s.x >= x0) & (s.x <= x1)
+    assert np.abs(s.h[sel] * s.theta[sel] / s.h_star - 1).max() < 1e-3
