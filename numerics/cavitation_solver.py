@@ -35,7 +35,7 @@ from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 
-__all__ = ["CavitationSolution", "solve_cavitation"]
+__all__ = ["MASS_DEFECT_LIMIT", "CavitationSolution", "mass_defects", "solve_cavitation"]
 
 LAM_RIGID = 100.0
 #: smoothing of the Fischer-Burmeister rows along the start and the continuation path
@@ -259,6 +259,25 @@ def _scalars(m, z, params, p_cav):
     return np.array([c, H[0], 0.75 * f["drag"]])
 
 
+#: Largest cavity flux defect max |theta h/h* - 1| a returned solution may carry. Not an
+#: accuracy claim: a guard against the scheme's known interior-zone defect (the zone's
+#: flux is left free by the node complementarity, an odd-even mode). Measured at (lam,
+#: alpha, beta) = (5, 0.1, 1), tol 1e-6: 0.54 in the interior zone (0.746, 0.803), 3.0e-5 in
+#: the exit zone of the same solution; smooth cylinders: theta h = h* to 5.7e-12.
+MASS_DEFECT_LIMIT = 1e-3
+
+
+def mass_defects(x, h, theta, h_star, zones) -> tuple[float, ...]:
+    """Per cavitated zone, max |theta h / h* - 1| over its cavitated nodes: in a cavity p' = 0
+    and the flux lam h theta - h^3 p' = lam h* is Couette, so theta h = h* (mass conservation)."""
+    cav = theta < 1.0 - 1e-9
+    out = []
+    for x0, x1 in zones:
+        sel = cav & (x >= x0) & (x <= x1)
+        out.append(float(np.abs(h[sel] * theta[sel] / h_star - 1.0).max()) if sel.any() else 0.0)
+    return tuple(out)
+
+
 def _zones(x, th, right_full: bool):
     cav = th < 1.0 - 1e-9
     zones = []
@@ -287,8 +306,15 @@ def solve_cavitation(
     *,
     settings: SolverSettings = DEFAULT_SETTINGS,
     max_refinements: int = 8,
+    check_mass: bool = True,
 ) -> CavitationSolution:
-    """Solve the fixed-load cavitation model (see module docstring); tol as in ``solve``."""
+    """Solve the fixed-load cavitation model (see module docstring); tol as in ``solve``.
+
+    Raises ``ConvergenceError`` (stage "cavitation mass conservation") when a cavitated zone
+    of the converged discrete solution does not conserve mass (:func:`mass_defects` above
+    ``MASS_DEFECT_LIMIT``): on patterned scenes the scheme's interior zones can carry an
+    O(1) flux defect (numerics/NOTES.md), and such an answer is not returned.
+    ``check_mass=False`` returns it anyway, for diagnosing the defect."""
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
     path = _Path(p_cav, (2880.0 * max(tol, 1e-5) / 2000.0) ** 0.2, settings)
@@ -336,6 +362,19 @@ def solve_cavitation(
     f, cum_d, cum_l = _forces(m, z, params, p_cav)
     p, th, H, _, c = unpack(z)
     rt = right_tails(m.x[-1], c, H[-1], params, p_cav)
+    zones = _zones(m.x, th, rt["full"])
+    defects = mass_defects(m.x, p + m.g - c, th, H[0], zones)
+    if check_mass and defects and max(defects) > MASS_DEFECT_LIMIT:
+        k = int(np.argmax(defects))
+        raise ConvergenceError(
+            f"the cavitated zone ({zones[k][0]:.4g}, {zones[k][1]:.4g}) does not conserve mass: "
+            f"max |theta h/h* - 1| = {defects[k]:.2g} > {MASS_DEFECT_LIMIT:g} (the scheme's "
+            "interior-zone defect on patterned scenes, numerics/NOTES.md)",
+            residual=defects[k],
+            iterations=path.iterations,
+            params=params.to_dict(),
+            stage="cavitation mass conservation",
+        )
     return CavitationSolution(
         params=params,
         model="cavitation",
@@ -358,5 +397,5 @@ def solve_cavitation(
         cumulative_lift_values=cum_l,
         p_cav=p_cav,
         theta=th.copy(),
-        cavitated_zones=_zones(m.x, th, rt["full"]),
+        cavitated_zones=zones,
     )

@@ -120,6 +120,28 @@ def test_complementarity_and_constant_flux(large_lam):
     assert cav.any() and np.abs(h[cav] * th[cav] / s.h_star - 1).max() < 1e-10
 
 
+def test_mass_defects_and_the_guard(large_lam, monkeypatch):
+    from softlube.numerics import cavitation_solver as cs
+
+    # closed form: theta = h*/h in the zone gives no defect; theta 10% low gives 0.1
+    x = np.linspace(0.0, 1.0, 11)
+    h = 1.0 + x**2
+    theta = np.where(x > 0.5, 0.8 / h, 1.0)
+    assert cs.mass_defects(x, h, theta, 0.8, ((0.5, 1.0),))[0] < 1e-15
+    low = np.where(x > 0.5, 0.9 * 0.8 / h, 1.0)
+    assert cs.mass_defects(x, h, low, 0.8, ((0.5, 1.0),)) == (pytest.approx(0.1, abs=1e-15),)
+    # the exit cavity of the smooth solution conserves mass to far below the guard (measured
+    # 3.6e-8 over the whole zone, worst in the far field; 5.7e-12 on the contact, above)
+    s = large_lam
+    d = cs.mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
+    assert len(d) == 1 and d[0] < 1e-6 < cs.MASS_DEFECT_LIMIT
+    # a limit below that defect: the answer is refused with the diagnostics, not returned
+    monkeypatch.setattr(cs, "MASS_DEFECT_LIMIT", 0.0)
+    with pytest.raises(n.ConvergenceError, match="does not conserve mass") as exc:
+        n.solve(n.Params(1000.0, 0.1, 0.0), tol=1e-6, model="cavitation")
+    assert exc.value.stage == "cavitation mass conservation" and 0 < exc.value.residual < 1e-6
+
+
 def test_small_lam_tends_to_the_dry_contact():
     out = []
     for lam in (0.05, 0.005):
@@ -138,7 +160,11 @@ def test_small_lam_tends_to_the_dry_contact():
 def patterned():
     # the scene that stalled before the smoothed continuation ("continuation in lam stalled
     # at lam = 95.05"); several minutes on a loaded core
-    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-6, model="cavitation")
+    # check_mass=False: the solution is returned despite its interior-zone defect, so that
+    # the tests below can look at it (solve() itself raises there; see the last test)
+    from softlube.numerics.cavitation_solver import solve_cavitation
+
+    return solve_cavitation(n.Params(5.0, 0.1, 1.0), tol=1e-6, check_mass=False)
 
 
 @pytest.mark.slow
@@ -165,6 +191,11 @@ def test_patterned_interior_zone_conserves_mass(patterned):
     # F = f free, set by the rupture interval; see cavitation_discretisation). Mass is
     # conserved when this holds to the discretisation's order; it does not yet.
     s = patterned
+    from softlube.numerics.cavitation_solver import MASS_DEFECT_LIMIT, mass_defects
+
+    # while this fails, solve() refuses the answer (ConvergenceError, stage "cavitation mass
+    # conservation"): the guard's condition is the defect measured here
+    assert max(mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)) <= MASS_DEFECT_LIMIT
     cav = s.theta < 1 - 1e-12
     x0, x1 = s.cavitated_zones[0]
     sel = cav & (s.x >= x0) & (s.x <= x1)
