@@ -27,7 +27,7 @@ from ..numerics import Params, solve
 from .derived import constant
 from .records import CheckRecord
 from .registry import check
-from .slopes import fit_slope, local_slopes
+from .slopes import fit_slope, local_slopes, rate_tolerance
 from .solves import solution
 
 TWO_SCALE_SCENES = ((1e6, 0.15), (1e6, 0.3))  # (lam, eps)
@@ -80,7 +80,7 @@ def _two_scale_scene(lam: float, eps: float) -> dict:
     loc = local_slopes(TWO_SCALE_AHATS, dev)
     # floor: the O(eps^2 Lambda^2) terms the prediction omits, ~ eps^2 Lambda^2 relative
     floor = eps**2 * pred["Lambda"] ** 2
-    tol = 3 * fit.stderr + 0.5 * float(np.ptp(loc[1:])) + 0.05
+    tol = rate_tolerance(fit, loc[1:])
     return {
         "lam": lam,
         "eps": eps,
@@ -193,7 +193,7 @@ def _homogenised_scene(lam: float, beta: float) -> dict:
         a = [HOM_ALPHAS[i] for i in inside]
         fit = fit_slope(a, dev[inside], x_label="alpha", y_label="|mu/mu_homogenised - 1|")
         loc = local_slopes(a, dev[inside])
-        tol = 3 * fit.stderr + 0.5 * float(np.ptp(loc)) + 0.05
+        tol = rate_tolerance(fit, loc)
         out.update(fit=fit.to_dict(), rate_tolerance=tol)
         good &= abs(fit.slope - 2.0) <= tol
     out["passed"] = bool(good)

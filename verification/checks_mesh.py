@@ -35,7 +35,7 @@ from ..numerics.fixed_mesh import newton_on_mesh
 from ..numerics.shooting import shoot_at_rtol
 from .records import CheckRecord
 from .registry import check
-from .slopes import fit_slope, local_slopes
+from .slopes import fit_slope, local_slopes, rate_tolerance
 from .solves import solution
 
 ORDER_SCENES = ((2.0, 0.1, 0.0), (20.0, 1.0, 1.0))
@@ -80,7 +80,7 @@ def _order_fits(work, errs, x_label: str, nominal: float) -> tuple[dict, bool, t
     for k, name in enumerate(NAMES):
         fit = fit_slope(work, errs[:, k], x_label=x_label, y_label=f"relative error of {name}")
         loc = -local_slopes(work, errs[:, k])
-        tol = 3 * fit.stderr + 0.5 * float(np.ptp(loc)) + 0.05
+        tol = rate_tolerance(fit, loc)
         good = abs(-fit.slope - nominal) <= tol
         ok &= good
         per_q[name] = {

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["SeriesFit", "SlopeFit", "fit_series", "fit_slope", "local_slopes"]
+__all__ = ["SeriesFit", "SlopeFit", "fit_series", "fit_slope", "local_slopes", "rate_tolerance"]
 
 
 @dataclass(frozen=True)
@@ -150,6 +150,12 @@ class SeriesFit:
             "x_label": self.x_label,
             "y_label": self.y_label,
         }
+
+
+def rate_tolerance(fit: SlopeFit, local) -> float:
+    """Tolerance on a fitted rate or order: 3 standard errors of the fit + half the spread of
+    the local slopes on the window (how far the rate still drifts) + 0.05."""
+    return 3 * fit.stderr + 0.5 * float(np.ptp(local)) + 0.05
 
 
 def fit_series(x, y, exponents, x_label: str = "x", y_label: str = "y") -> SeriesFit:
