@@ -111,6 +111,10 @@ def plot_fit(fit: dict, title: str = "", ax=None):
         label = terms if len(terms) < 60 else terms[:57] + "..."
     ax.plot(x, y, "o", label="measured")
     ax.plot(xs, ys, "-", label=label)
+    if ax.get_xscale() == "log":  # a window near a decade labels minor ticks: 2 and 5 only
+        from matplotlib.ticker import LogLocator
+
+        ax.xaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
     ax.set_xlabel(fit.get("x_label", "x"))
     ax.set_ylabel(fit.get("y_label", "y"))
     ax.set_title(title, fontsize=8)
