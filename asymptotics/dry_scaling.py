@@ -42,7 +42,13 @@ def continuum_load() -> sp.Expr:
         sp.integrate((d - s) / (2 * sp.sqrt(s)), (s, 0, d))
         + sp.integrate(s**2 / (3 * beta) / (2 * sp.sqrt(s)), (s, 0, d))
     )
-    load = sp.integrate(patch.subs(d, Cs * (1 - u**2)) * sp.sqrt(Cs), (u, -1, 1)) / (2 * alpha)
+    # the sum over tips, (1/(2 alpha)) int over |x| < sqrt(C) with d = C - x^2 = C (1 - u^2),
+    # by u = sin(theta): d = C w^2 with w = cos(theta) >= 0 on |theta| < pi/2, and
+    # dx = sqrt(C) w dtheta. (Integrating (1 - u^2)^{3/2}, ^{5/2} in u sends SymPy through its
+    # heuristic Risch algorithm, ~4 s; the trigonometric form takes ~0.3 s, same result.)
+    w, theta = sp.symbols("w theta", positive=True)
+    chord = sp.expand(patch.subs(d, Cs * w**2) * sp.sqrt(Cs) * w)  # polynomial in w
+    load = sp.integrate(chord.subs(w, sp.cos(theta)), (theta, -sp.pi / 2, sp.pi / 2)) / (2 * alpha)
     return sp.simplify(load)
 
 

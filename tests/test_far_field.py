@@ -168,7 +168,10 @@ def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
     params = n.Params(lam, alpha, beta, phase)
     w = math.sqrt(max(1.0, abs(c) + abs(beta) / 2))
     X = 30.0 * w  # the solver's truncation (x_hat = 30)
-    far = 200.0 * w
+    # far = 60 w: the series' own error beyond it is (X/far)^8 ~ 4e-3 of its error at X, the
+    # quantity under test (measured at the lam = 1e4 case: the friction-tail error moves from
+    # 5.21e-11 to 5.17e-11 between far = 200 w and 60 w; the ODE run costs 8.8 s instead of 43 s)
+    far = 60.0 * w
     right = _integrate_tail(params, c, H, far, X)  # integrals from far down to X: minus
     left = _integrate_tail(params, c, H, -far, -X)  # integrals from -far up to -X: plus
     # pressure at both truncation points, relative to the leading term lam/(3X^3)
@@ -178,7 +181,7 @@ def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
         assert err < 1e-8, f"pressure tail at x={x_end}: relative error {err:.2e}"
 
     # integrals over both tails: ODE integrals run inward, so the right ones change sign;
-    # beyond |x| = far the series is used (its truncation error there is (X/far)^8 ~ 1e-18
+    # beyond |x| = far the series is used (its truncation error there is (X/far)^8 ~ 4e-3
     # of its error at X, which is what is being tested)
     def beyond(tail):
         v = tail(-far, far, c, H, params)

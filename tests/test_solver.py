@@ -100,7 +100,19 @@ def test_error_estimate_bounds_true_error():
             assert err >= s.error_estimate / 100 - ref.error_estimate, (key, tol, err)
 
 
-@pytest.mark.parametrize("key", ["smooth_slow", "smooth_mid", "profile", "rough_fast", "phase"])
+# smooth_slow (lam = 0.01) is the slow tier's: solve_bvp takes ~29 s there (quiet machine),
+# a quarter of the fast suite's budget; the fast tier keeps four scenes (n_pattern, the one
+# mutant this check is the first to catch, fails at profile)
+@pytest.mark.parametrize(
+    "key",
+    [
+        pytest.param("smooth_slow", marks=pytest.mark.slow),
+        "smooth_mid",
+        "profile",
+        "rough_fast",
+        "phase",
+    ],
+)
 def test_newton_agrees_with_bvp(panel_solutions, key):
     """solve_bvp shares with Newton the far-field closure (numerics.far_field), the
     geometry, and its start: the Newton solution at tol 1e-4, its mesh and its domain
