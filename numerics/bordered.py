@@ -7,8 +7,8 @@ column and one row (the unknown c and the load equation)::
     [ l  d ]     b = dr_core/dc (column), l = d(load)/d core (row), d = d(load)/dc.
 
 Block elimination on the border: A [U V] = [rhs_core, b] (one tridiagonal LU with partial
-pivoting, LAPACK dgtsv, for all right-hand sides at once), S = d - l.V,
-x_c = (rhs_c - l.U)/S, x_core = U - V x_c. Cost O(N) per solve.
+pivoting, dgtsv's algorithm compiled in :mod:`.kernels`, for all right-hand sides at once),
+S = d - l.V, x_c = (rhs_c - l.U)/S, x_core = U - V x_c. Cost O(N) per solve, one pass.
 """
 
 from __future__ import annotations
@@ -16,7 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg.lapack import dgtsv
+
+from .kernels import bordered_solve
 
 __all__ = ["Jacobian", "solve_linear"]
 
@@ -49,28 +50,20 @@ class Jacobian:
 def solve_linear(J: Jacobian, rhs: np.ndarray) -> np.ndarray:
     """Solve J x = rhs (rhs shape (N,) or (N, m)) by block elimination on the border c.
 
-    A [U V] = [rhs_core, b] (LAPACK dgtsv: tridiagonal LU with partial pivoting);
+    A [U V] = [rhs_core, b] (tridiagonal Gaussian elimination with partial pivoting, LAPACK
+    dgtsv's algorithm, compiled: :func:`.kernels.bordered_solve`);
     S = d - l.V;  x_c = (rhs_c - l.U)/S;  x_core = U - V x_c.
     Raises numpy.linalg.LinAlgError when the core or the Schur complement is singular.
     """
     one = rhs.ndim == 1
-    R = rhs[:, None] if one else rhs
-    m = R.shape[1]
-    core = np.empty((J.b.size, m + 1))
-    core[:, :m] = R[:-1]
-    core[:, m] = J.b
-    *_, Y, info = dgtsv(J.dl, J.dd, J.du, core, overwrite_b=1)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"singular tridiagonal core (dgtsv info {info})")
-    V = Y[:, m]
-    # the O(N) inner products by einsum, not BLAS: a multi-threaded BLAS dot on a shared
-    # 2-core machine costs ~1000x more than the product itself at N = 1e4
-    # (verification/scaling.py measures it)
-    S = J.d - np.einsum("i,i->", J.l, V)
-    if not np.isfinite(S) or S == 0.0:
+    R = np.ascontiguousarray(rhs[:, None] if one else rhs, dtype=float)
+    X, info = bordered_solve(_c(J.dl), _c(J.dd), _c(J.du), _c(J.b), _c(J.l), float(J.d), R)
+    if info > 0:
+        raise np.linalg.LinAlgError(f"singular tridiagonal core (zero pivot {info})")
+    if info < 0:
         raise np.linalg.LinAlgError("singular Schur complement in the bordered solve")
-    xc = (R[-1] - np.einsum("i,ij->j", J.l, Y[:, :m])) / S
-    X = np.empty((J.b.size + 1, m))
-    np.subtract(Y[:, :m], np.outer(V, xc), out=X[:-1])
-    X[-1] = xc
     return X[:, 0] if one else X
+
+
+def _c(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=float)

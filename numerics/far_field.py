@@ -28,6 +28,9 @@ import numpy as np
 from .params import Params
 
 __all__ = [
+    "EndTerms",
+    "end_tails",
+    "end_terms",
     "friction_tail",
     "load_tail",
     "pressure_coefficients",
@@ -107,6 +110,82 @@ def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Pa
 
         W += _tails(Gosc, x_left, x_right)
     return W, dW_dc, dW_dh
+
+
+class EndTerms:
+    """What :func:`pressure_tail` at x_left and x_right and :func:`load_tail` on
+    (x_left, x_right) compute from the ends alone (u^n, G_n(x_left) - G_n(x_right), the
+    oscillatory factors), by the same expressions, so that :func:`end_tails` repeats the
+    rest of their arithmetic only. Depends on the ends and the pattern (k, phase), not on
+    lam, c or h*."""
+
+    __slots__ = ("beta", "g", "oscL", "oscR", "osc_load", "uL", "uR")
+
+    def __init__(self, x_left: float, x_right: float, params: Params):
+        uL, uR = 1.0 / x_left, 1.0 / x_right
+        self.uL = tuple(uL**n for n in (3, 5, 7, 8, 9))
+        self.uR = tuple(uR**n for n in (3, 5, 7, 8, 9))
+        self.g = tuple(_G(x_left, n) - _G(x_right, n) for n in (3, 5, 7, 8, 9))
+        self.beta = params.beta
+        if params.beta != 0.0:
+            k, ph = params.k, params.phase
+            self.oscL = uL**6 * np.sin(k * x_left + ph) / k - 6 * uL**7 * np.cos(
+                k * x_left + ph
+            ) / (k * k)
+            self.oscR = uR**6 * np.sin(k * x_right + ph) / k - 6 * uR**7 * np.cos(
+                k * x_right + ph
+            ) / (k * k)
+            self.osc_load = (
+                x_left**-6,
+                np.cos(k * x_left + ph),
+                x_right**-6,
+                np.cos(k * x_right + ph),
+                k * k,
+            )
+
+
+def end_terms(x_left: float, x_right: float, params: Params) -> EndTerms:
+    """:class:`EndTerms` of the domain [x_left, x_right] for the pattern of params."""
+    return EndTerms(x_left, x_right, params)
+
+
+def _pressure_sums(a, da_dc, da_dh, un):
+    # pressure_tail's sums, in its order (powers 3, 5, 7, 8, 9; the partials 5, 7, 9)
+    p = dp_dc = dp_dh = 0
+    for an, u in zip(a.values(), un, strict=True):
+        p = p + an * u
+    for v, u in zip(da_dc.values(), un[1:3] + un[4:], strict=True):
+        dp_dc = dp_dc + v * u
+    for v, u in zip(da_dh.values(), un[1:3] + un[4:], strict=True):
+        dp_dh = dp_dh + v * u
+    return p, dp_dc, dp_dh
+
+
+def end_tails(ends: EndTerms, c: float, h_left: float, h_right: float, params: Params):
+    """(pressure_tail(x_left, c, h_left), pressure_tail(x_right, c, h_right),
+    load_tail(x_left, x_right, c, h_right)) with the same values, from the precomputed
+    :class:`EndTerms` of the ends: three (value, d/dc, d/dh*) triples."""
+    lam, beta = params.lam, params.beta
+    coef_r = pressure_coefficients(c, h_right, params)
+    coef_l = coef_r if h_left == h_right else pressure_coefficients(c, h_left, params)
+    T0, T0c, T0h = _pressure_sums(*coef_l, ends.uL)
+    Tn, Tnc, Tnh = _pressure_sums(*coef_r, ends.uR)
+    a, da_dc, da_dh = coef_r
+    g = ends.g
+    W = dW_dc = dW_dh = 0
+    for an, gn in zip(a.values(), g, strict=True):
+        W = W + an * gn
+    g579 = g[1:3] + g[4:]
+    for v, gn in zip(da_dc.values(), g579, strict=True):
+        dW_dc = dW_dc + v * gn
+    for v, gn in zip(da_dh.values(), g579, strict=True):
+        dW_dh = dW_dh + v * gn
+    if beta != 0.0:
+        T0 += -lam * beta * ends.oscL
+        Tn += -lam * beta * ends.oscR
+        xl6, cl, xr6, cr, kk = ends.osc_load
+        W += lam * beta * xl6 * cl / kk - lam * beta * xr6 * cr / kk
+    return (T0, T0c, T0h), (Tn, Tnc, Tnh), (W, dW_dc, dW_dh)
 
 
 def series_tail(coeffs: dict, x_left: float, x_right: float) -> float:

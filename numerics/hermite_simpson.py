@@ -42,6 +42,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import far_field, full_sommerfeld, kernels
 from .bordered import Jacobian, solve_linear
 from .full_sommerfeld import FULL_SOMMERFELD
 from .mesh import Mesh, make_mesh
@@ -51,9 +52,12 @@ from .params import Params
 __all__ = [
     "Evaluation",
     "System",
+    "compiled",
     "evaluate",
+    "evaluate_arrays",
     "hermite_load",
     "interval_values",
+    "jacobian_arrays",
     "jacobian_of",
     "min_film",
     "pack",
@@ -212,18 +216,66 @@ def residual_and_jacobian(
 class Evaluation:
     """The residual at z and what its Jacobian is assembled from (the interval values, the
     far-field tails' partials), so that Newton's line search, which needs r and h > 0 at a
-    trial point, and the Jacobian at the accepted point share one evaluation."""
+    trial point, and the Jacobian at the accepted point share one evaluation. ``v`` is None
+    for a compiled evaluation (its Jacobian is computed from ``z`` in one compiled pass)."""
 
     mesh: Mesh
     r: np.ndarray
     h_min: float
-    v: dict
+    v: dict | None
     tails: tuple
+    z: np.ndarray | None = None
+    lam: float = float("nan")
+
+
+def compiled(model: Model) -> bool:
+    """True when the model's film and flux laws and far-field closure are the full-Sommerfeld
+    ones, for which the rows and their Jacobian run in the compiled loops of :mod:`.kernels`
+    and the end tails come from :func:`.far_field.end_tails`."""
+    return (
+        model.film is full_sommerfeld.film
+        and model.flux is full_sommerfeld.flux
+        and model.pressure_tail is far_field.pressure_tail
+        and model.load_tail is far_field.load_tail
+    )
 
 
 def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD):
     """The residual r(z) and the smallest film over nodes and Hermite midpoints, as an
-    :class:`Evaluation` (:func:`jacobian_of` assembles the Jacobian from it)."""
+    :class:`Evaluation` (:func:`jacobian_of` assembles the Jacobian from it). The
+    full-Sommerfeld rows run compiled (:func:`.kernels.hs_rows`, the same floating-point
+    operations as :func:`evaluate_arrays`, which serves any other model)."""
+    if not compiled(model):
+        return evaluate_arrays(mesh, z, params, model)
+    lam = params.lam
+    z = np.ascontiguousarray(z, dtype=float)
+    n = mesh.d.size
+    cc = z[-1]
+    r = np.empty(2 * n + 3)
+    h_min, qsum = kernels.hs_rows(mesh.d, mesh.g, mesh.gm, z, lam, r, np.empty(n))
+    pattern = (params.beta, params.alpha, params.phase)
+    if mesh.ends is None or mesh.ends[0] != pattern:
+        mesh.ends = (pattern, far_field.end_terms(mesh.x[0], mesh.x[-1], params))
+    with np.errstate(all="ignore"):
+        (T0, T0c, T0h), (Tn, Tnc, Tnh), (W, Wc, Wh) = far_field.end_tails(
+            mesh.ends[1], cc, z[1], z[-2], params
+        )
+        r[0] = z[0] - T0
+        r[2 * n + 1] = z[-3] - Tn
+        r[-1] = qsum + W - model.load
+    return Evaluation(
+        mesh=mesh,
+        r=r,
+        h_min=float(h_min),
+        v=None,
+        tails=(T0c, T0h, Tnc, Tnh, Wc, Wh),
+        z=z,
+        lam=lam,
+    )
+
+
+def evaluate_arrays(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD):
+    """:func:`evaluate` by numpy array expressions over the model's film and flux laws."""
     lam = params.lam
     p, H = z[0:-1:2], z[1:-1:2]  # unpack without the broadcast view of c (a hot path)
     cc = z[-1]
@@ -249,7 +301,28 @@ def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMM
 
 
 def jacobian_of(ev: Evaluation) -> Jacobian:
-    """The bordered Jacobian at the point of the evaluation ``ev``."""
+    """The bordered Jacobian at the point of the evaluation ``ev`` (compiled,
+    :func:`.kernels.hs_jacobian`, for a compiled evaluation; else :func:`jacobian_arrays`)."""
+    if ev.v is not None:
+        return jacobian_arrays(ev)
+    mesh = ev.mesh
+    T0c, T0h, Tnc, Tnh, Wc, Wh = ev.tails
+    n = mesh.d.size
+    N = 2 * n + 2
+    dl, dd, du = np.empty(N - 1), np.empty(N), np.empty(N - 1)
+    b, l = np.empty(N), np.empty(N)
+    qc = kernels.hs_jacobian(mesh.d, mesh.g, mesh.gm, ev.z, ev.lam, dl, dd, du, b, l, np.empty(n))
+    dd[N - 1] = -Tnh
+    dl[N - 2] = 1.0
+    du[0] = -T0h
+    b[0] = -T0c
+    b[N - 1] = -Tnc
+    l[N - 1] = 0.0 + Wh
+    return Jacobian(dl=dl, dd=dd, du=du, b=b, l=l, d=float(qc + Wc))
+
+
+def jacobian_arrays(ev: Evaluation) -> Jacobian:
+    """:func:`jacobian_of` by numpy array expressions from the interval values ``ev.v``."""
     mesh, v = ev.mesh, ev.v
     T0c, T0h, Tnc, Tnh, Wc, Wh = ev.tails
     d = mesh.d
