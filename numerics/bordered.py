@@ -8,7 +8,7 @@ column and one row (the unknown c and the load equation)::
 
 Block elimination on the border: A [U V] = [rhs_core, b] (one tridiagonal LU with partial
 pivoting, dgtsv's algorithm compiled in :mod:`.kernels`, for all right-hand sides at once),
-S = d - l.V, x_c = (rhs_c - l.U)/S, x_core = U - V x_c. Cost O(N) per solve, one pass.
+S = d - l.V, x_c = (rhs_c - l.U)/S, x_core = U - V x_c. Cost O(N) per solve.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kernels import bordered_solve
+from .kernels import tridiagonal_solve
 
 __all__ = ["Jacobian", "solve_linear"]
 
@@ -50,18 +50,32 @@ class Jacobian:
 def solve_linear(J: Jacobian, rhs: np.ndarray) -> np.ndarray:
     """Solve J x = rhs (rhs shape (N,) or (N, m)) by block elimination on the border c.
 
-    A [U V] = [rhs_core, b] (tridiagonal Gaussian elimination with partial pivoting, LAPACK
-    dgtsv's algorithm, compiled: :func:`.kernels.bordered_solve`);
-    S = d - l.V;  x_c = (rhs_c - l.U)/S;  x_core = U - V x_c.
-    Raises numpy.linalg.LinAlgError when the core or the Schur complement is singular.
+    A [U V] = [rhs_core, b] (tridiagonal LU with partial pivoting: LAPACK dgtsv's algorithm,
+    compiled, :func:`.kernels.tridiagonal_solve`); S = d - l.V;  x_c = (rhs_c - l.U)/S;
+    x_core = U - V x_c. Raises numpy.linalg.LinAlgError when the core or the Schur
+    complement is singular.
     """
     one = rhs.ndim == 1
-    R = np.ascontiguousarray(rhs[:, None] if one else rhs, dtype=float)
-    X, info = bordered_solve(_c(J.dl), _c(J.dd), _c(J.du), _c(J.b), _c(J.l), float(J.d), R)
-    if info > 0:
+    R = rhs[:, None] if one else rhs
+    m = R.shape[1]
+    core = np.empty((m + 1, J.b.size))  # one row per right-hand side: Y = core.T is laid
+    core[:m] = R[:-1].T  # out in memory as dgtsv's (Fortran-order) result was
+    core[m] = J.b
+    info = tridiagonal_solve(_c(J.dl), _c(J.dd), _c(J.du), core)
+    if info != 0:
         raise np.linalg.LinAlgError(f"singular tridiagonal core (zero pivot {info})")
-    if info < 0:
+    Y = core.T
+    V = Y[:, m]
+    # the O(N) inner products by einsum, not BLAS: a multi-threaded BLAS dot on a shared
+    # 2-core machine costs ~1000x more than the product itself at N = 1e4
+    # (verification/scaling.py measures it)
+    S = J.d - np.einsum("i,i->", J.l, V)
+    if not np.isfinite(S) or S == 0.0:
         raise np.linalg.LinAlgError("singular Schur complement in the bordered solve")
+    xc = (R[-1] - np.einsum("i,ij->j", J.l, Y[:, :m])) / S
+    X = np.empty((J.b.size + 1, m))
+    np.subtract(Y[:, :m], np.outer(V, xc), out=X[:-1])
+    X[-1] = xc
     return X[:, 0] if one else X
 
 

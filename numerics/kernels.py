@@ -1,5 +1,5 @@
 """Compiled (numba) loops of one Newton step: the Hermite-Simpson rows of the full-Sommerfeld
-model, their Jacobian, and the bordered tridiagonal solve.
+model, their Jacobian, and the tridiagonal solve of the bordered system's core.
 
 Each loop does, element by element and in the same order, the floating-point operations of
 the numpy expressions it replaces (:func:`.hermite_simpson.evaluate` and
@@ -23,7 +23,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["bordered_solve", "hs_jacobian", "hs_rows", "pairwise_sum"]
+__all__ = ["hs_jacobian", "hs_rows", "pairwise_sum", "tridiagonal_solve"]
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
@@ -197,45 +197,29 @@ def hs_jacobian(d, g, gm, z, lam, dl, dd, du, b, l, qc):
 
 
 @numba.njit(**_JIT)
-def _dot(a, b, col, tmp):
-    # the inner product a . b[:, col]
-    for i in range(a.size):
-        tmp[i] = a[i] * b[i, col]
-    return pairwise_sum(tmp)
-
-
-@numba.njit(**_JIT)
-def bordered_solve(dl, dd, du, bcol, l, dcorner, R):
-    """Solve [A b; l d] X = R, A tridiagonal (dl, dd, du), R shape (N+1, m), by block
-    elimination on the border: A [U V] = [R_core, b] by Gaussian elimination with partial
-    pivoting (LAPACK dgtsv's algorithm; the back substitution multiplies by one reciprocal
-    per row, so the result agrees with dgtsv to rounding, not bit for bit), S = d - l.V,
-    x_c = (R_c - l.U)/S, x_core = U - V x_c. Returns (X, info): info = k > 0 when the k-th
-    pivot of A is zero (as dgtsv), -1 when S is zero or not finite, else 0."""
+def tridiagonal_solve(dl, dd, du, B):
+    """Solve A Y = B in place for a tridiagonal A (sub-, main and super-diagonals dl, dd,
+    du, not modified) and the right-hand sides B[j] (shape (m, N): one row per right-hand
+    side), by Gaussian elimination with partial pivoting: LAPACK dgtsv's algorithm, operation
+    for operation (so the same numbers). Returns 0, or k > 0 when the k-th pivot is zero
+    (A singular), as dgtsv's info."""
     N = dd.size
-    m = R.shape[1]
-    nr = m + 1
-    B = np.empty((N, nr))
-    for i in range(N):
-        for j in range(m):
-            B[i, j] = R[i, j]
-        B[i, m] = bcol[i]
+    nr = B.shape[0]
     D = dd.copy()
     L = dl.copy()
     U = du.copy()
-    X = np.empty((N + 1, m))
     for i in range(N - 1):
-        if abs(D[i]) >= abs(L[i]):
+        if abs(D[i]) >= abs(L[i]):  # no row interchange
             if D[i] != 0.0:
                 fact = L[i] / D[i]
                 D[i + 1] = D[i + 1] - fact * U[i]
                 for j in range(nr):
-                    B[i + 1, j] = B[i + 1, j] - fact * B[i, j]
+                    B[j, i + 1] = B[j, i + 1] - fact * B[j, i]
             else:
-                return X, i + 1
+                return i + 1
             if i < N - 2:
                 L[i] = 0.0
-        else:
+        else:  # interchange rows i and i + 1
             fact = D[i] / L[i]
             D[i] = L[i]
             temp = D[i + 1]
@@ -245,31 +229,16 @@ def bordered_solve(dl, dd, du, bcol, l, dcorner, R):
                 U[i + 1] = -fact * L[i]
             U[i] = temp
             for j in range(nr):
-                temp = B[i, j]
-                B[i, j] = B[i + 1, j]
-                B[i + 1, j] = temp - fact * B[i + 1, j]
+                temp = B[j, i]
+                B[j, i] = B[j, i + 1]
+                B[j, i + 1] = temp - fact * B[j, i + 1]
     if D[N - 1] == 0.0:
-        return X, N
-    # back substitution, one reciprocal per row for all columns
-    inv = 1.0 / D[N - 1]
+        return N
     for j in range(nr):
-        B[N - 1, j] = B[N - 1, j] * inv
-    if N > 1:
-        inv = 1.0 / D[N - 2]
-        for j in range(nr):
-            B[N - 2, j] = (B[N - 2, j] - U[N - 2] * B[N - 1, j]) * inv
-    for i in range(N - 3, -1, -1):
-        inv = 1.0 / D[i]
-        u, lo = U[i], L[i]
-        for j in range(nr):
-            B[i, j] = (B[i, j] - u * B[i + 1, j] - lo * B[i + 2, j]) * inv
-    tmp = np.empty(N)
-    S = dcorner - _dot(l, B, m, tmp)
-    if not np.isfinite(S) or S == 0.0:
-        return X, -1
-    for j in range(m):
-        xc = (R[N, j] - _dot(l, B, j, tmp)) / S
-        for i in range(N):
-            X[i, j] = B[i, j] - B[i, m] * xc
-        X[N, j] = xc
-    return X, 0
+        b = B[j]
+        b[N - 1] = b[N - 1] / D[N - 1]
+        if N > 1:
+            b[N - 2] = (b[N - 2] - U[N - 2] * b[N - 1]) / D[N - 2]
+        for i in range(N - 3, -1, -1):
+            b[i] = (b[i] - U[i] * b[i + 1] - L[i] * b[i + 2]) / D[i]
+    return 0

@@ -9,6 +9,7 @@ functions, a dense LU): same numbers, same decisions (admissible or not)."""
 
 import numpy as np
 import pytest
+from scipy.linalg.lapack import dgtsv
 
 from softlube.numerics import Params, kernels
 from softlube.numerics.bordered import Jacobian, solve_linear
@@ -211,6 +212,17 @@ def test_bordered_solve_agrees_with_a_dense_lu(J):
         # differ by at most ~cond * eps (a factor 100 for the growth of both)
         assert np.abs(A @ x - rhs).max() <= 1e-13 * np.abs(A).max() * np.abs(x).max()
         assert np.abs(x - ref).max() <= 100 * cond * 2.2e-16 * np.abs(ref).max()
+
+
+@pytest.mark.parametrize("J", list(_jacobians()), ids=lambda J: f"N{J.b.size}")
+def test_tridiagonal_solve_equals_lapack_dgtsv(J):
+    rng = np.random.default_rng(2)
+    for m in (1, 2, 3):
+        B = rng.standard_normal((J.b.size, m))
+        *_, ref, info = dgtsv(J.dl, J.dd, J.du, B.copy())
+        Bt = np.ascontiguousarray(B.T)
+        assert kernels.tridiagonal_solve(J.dl, J.dd, J.du, Bt) == info == 0
+        assert np.array_equal(Bt.T, ref)
 
 
 def test_bordered_solve_raises_on_a_singular_core_and_a_singular_schur_complement():
