@@ -242,3 +242,24 @@ def tridiagonal_solve(dl, dd, du, B):
         for i in range(N - 3, -1, -1):
             b[i] = (b[i] - U[i] * b[i + 1] - L[i] * b[i + 2]) / D[i]
     return 0
+
+
+@numba.njit(**_JIT)
+def far_nodes(x_end, d_last, x_far, cap, grading, spacing):
+    """The loop of :func:`.truncation.extension_nodes`: x_{k+1} = min(x_k + d_k, x_far),
+    d_k = min(d_last (x_k/x_end)^grading, spacing max(x_k, 1), cap), from x_end to x_far.
+    Returns (the nodes, the last d)."""
+    out = np.empty(64)
+    k = 0
+    x = x_end
+    d = 0.0
+    while x < x_far:
+        d = min(d_last * (x / x_end) ** grading, spacing * max(x, 1.0), cap)
+        x = min(x + d, x_far)
+        if k == out.size:
+            grown = np.empty(2 * out.size)
+            grown[:k] = out[:k]
+            out = grown
+        out[k] = x
+        k += 1
+    return out[:k].copy(), d

@@ -39,6 +39,7 @@ import numpy as np
 
 from .forces import friction
 from .hermite_simpson import System, pack, unpack
+from .kernels import far_nodes
 from .newton import newton
 from .params import Params
 from .relative_error import relative_errors
@@ -67,17 +68,13 @@ def extension_nodes(x_end: float, d_last: float, x_far: float, params: Params) -
     their own mesh error (mostly the Simpson error of the drag integrand ~ 2 lam/(3 x^2))
     is negligible against the truncation error being measured."""
     cap_pattern = np.inf if params.beta == 0.0 else params.alpha / 6.0  # 12 per period
-    # Python floats, not numpy scalars, in this loop of thousands of steps (same values)
-    x_end, d_last, x_far = float(x_end), float(d_last), float(x_far)
-    out = []
-    x = x_end
-    while x < x_far:
-        d = min(d_last * (x / x_end) ** _GRADING, EXT_SPACING * max(x, 1.0), cap_pattern)
-        x = min(x + d, x_far)
-        out.append(x)
-    if len(out) > 1 and x_far - out[-2] < 0.5 * d:  # no sliver at the end
-        out.pop(-2)
-    return np.array(out)
+    # the loop of thousands of steps compiled (kernels.far_nodes: the same expressions)
+    out, d = far_nodes(
+        float(x_end), float(d_last), float(x_far), cap_pattern, _GRADING, EXT_SPACING
+    )
+    if out.size > 1 and x_far - out[-2] < 0.5 * d:  # no sliver at the end
+        out = np.delete(out, -2)
+    return out
 
 
 def _scalars(system: System, z):

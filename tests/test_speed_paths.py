@@ -31,6 +31,7 @@ from softlube.numerics.hermite_simpson import (
     pack,
 )
 from softlube.numerics.newton import newton
+from softlube.numerics.truncation import extension_nodes
 
 PARAMS = Params(0.5, 0.1, 1.0, 0.3)
 
@@ -243,3 +244,23 @@ def test_bordered_solve_raises_on_a_singular_core_and_a_singular_schur_complemen
     assert np.linalg.matrix_rank(schur0.to_dense()) == 6
     with pytest.raises(np.linalg.LinAlgError, match="Schur"):
         solve_linear(schur0, rng.standard_normal(7))
+
+
+def _extension_nodes_loop(x_end, d_last, x_far, params):
+    # the Python loop truncation.extension_nodes ran before its loop was compiled
+    cap = np.inf if params.beta == 0.0 else params.alpha / 6.0
+    out, x = [], x_end
+    while x < x_far:
+        d = min(d_last * (x / x_end) ** 1.6, 0.005 * max(x, 1.0), cap)
+        x = min(x + d, x_far)
+        out.append(x)
+    if len(out) > 1 and x_far - out[-2] < 0.5 * d:
+        out.pop(-2)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("params", [PARAMS, Params(3.0, 0.4, 0.0)])
+@pytest.mark.parametrize("ends", [(37.1, 0.3, 55.65), (37.1, 0.3, 74.2), (0.4, 0.01, 0.9)])
+def test_extension_nodes_equal_the_python_loop(params, ends):
+    got = extension_nodes(*ends, params)
+    assert got.size > 10 and np.array_equal(got, _extension_nodes_loop(*ends, params))
