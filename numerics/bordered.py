@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kernels import tridiagonal_solve
+from .kernels import border_update, tridiagonal_solve
 
 __all__ = ["Jacobian", "solve_linear"]
 
@@ -74,8 +74,7 @@ def solve_linear(J: Jacobian, rhs: np.ndarray) -> np.ndarray:
         raise np.linalg.LinAlgError("singular Schur complement in the bordered solve")
     xc = (R[-1] - np.einsum("i,ij->j", J.l, Y[:, :m])) / S
     X = np.empty((J.b.size + 1, m))
-    np.subtract(Y[:, :m], np.outer(V, xc), out=X[:-1])
-    X[-1] = xc
+    border_update(core, xc, X)  # X = [U - V xc; xc]
     return X[:, 0] if one else X
 
 

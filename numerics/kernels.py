@@ -108,8 +108,7 @@ def hs_rows(d, g, gm, z, lam, r, q):
     the state z; return (h_min over nodes and midpoints (nan if any film is nan), sum Q)."""
     n = d.size
     cc = z[-1]
-    hmin = np.inf
-    bad = False
+    hms = np.empty(n)
     for i in range(n):
         p0 = z[2 * i]
         p1 = z[2 * i + 2]
@@ -123,14 +122,23 @@ def hs_rows(d, g, gm, z, lam, r, q):
         FR = lam * (hR - H) * (ih * ih * ih)
         pm = 0.5 * (p0 + p1) + di * (FL - FR) / 8.0
         hm = pm + gm[i] - cc
+        hms[i] = hm
         ih = 1.0 / hm
         Fm = lam * (hm - H) * (ih * ih * ih)
         r[2 * i + 1] = p1 - p0 - di * (FL + 4.0 * Fm + FR) / 6.0
         r[2 * i + 2] = z[2 * i + 3] - H
         q[i] = di * 0.5 * (p0 + p1) + di * di * (FL - FR) / 12.0
-        if hL != hL or hR != hR or hm != hm:
-            bad = True
-        hmin = min(hmin, hL, hR, hm)
+    # the smallest film in separate loops (a min in the loop above halves its speed)
+    hmin = np.inf
+    bad = False
+    for i in range(n):
+        h = hms[i]
+        bad |= h != h
+        hmin = min(hmin, h)
+    for i in range(n + 1):
+        h = z[2 * i] + g[i] - cc
+        bad |= h != h
+        hmin = min(hmin, h)
     if bad:
         hmin = np.nan
     return hmin, pairwise_sum(q)
@@ -263,3 +271,18 @@ def far_nodes(x_end, d_last, x_far, cap, grading, spacing):
         out[k] = x
         k += 1
     return out[:k].copy(), d
+
+
+@numba.njit(**_JIT)
+def border_update(core, xc, X):
+    """X[i, j] = U_j[i] - V[i] xc[j] for the eliminated core (core[j] = U_j, core[m] = V)
+    and X[N, j] = xc[j]: the bordered solve's last step (the product, then the
+    difference, as numpy's outer and subtract)."""
+    m = xc.size
+    N = core.shape[1]
+    for i in range(N):
+        v = core[m, i]
+        for j in range(m):
+            X[i, j] = core[j, i] - v * xc[j]
+    for j in range(m):
+        X[N, j] = xc[j]
