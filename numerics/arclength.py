@@ -200,6 +200,14 @@ def _remesh_on_branch(system, z, s, tz, ts, param, ctx, stage):
     return sys_new.at(param.at(sys_new.params, s1)), z1, s1
 
 
+def _two_columns(a, b):
+    """np.column_stack([a, b]) for two vectors, without its generality (a hot path)."""
+    out = np.empty((a.size, 2))
+    out[:, 0] = a
+    out[:, 1] = b
+    return out
+
+
 def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage):
     st = ctx.settings
     tol, max_iter = st.arc_corrector_tol, st.arc_corrector_iter
@@ -220,7 +228,7 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage):
         rs = dr_ds(sp, z, param, r)
         g = float(np.dot(w * tz, z - z_p) + ts * (s - s_p))
         try:
-            ab_sol = sp.solve(J, np.column_stack([-r, -rs]))
+            ab_sol = sp.solve(J, _two_columns(-r, -rs))
         except (np.linalg.LinAlgError, ValueError):
             raise ConvergenceError(
                 "singular Jacobian in arclength corrector", params=sp.params.to_dict(), stage=stage
@@ -248,7 +256,7 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage):
         ctx.iterations += 1
         step = (
             max(
-                np.abs(unpack(dz)[0]).max() / max(np.abs(unpack(z)[0]).max(), 1e-300),
+                np.abs(dz[0:-1:2]).max() / max(np.abs(z[0:-1:2]).max(), 1e-300),  # p parts
                 abs(dsv) / max(1.0, abs(s)),
             )
             * t

@@ -14,7 +14,7 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -73,7 +73,7 @@ class ContinuationParameter:
 LOG_LAM = ContinuationParameter(
     name="lam",
     get=lambda p: math.log(p.lam),
-    set=lambda p, s: replace(p, lam=math.exp(s)),
+    set=lambda p, s: Params(math.exp(s), p.alpha, p.beta, p.phase),  # = replace(p, lam=e^s)
     to_s=math.log,
     value=math.exp,
     max_step=lambda st: st.loglam_max_step,
@@ -81,7 +81,7 @@ LOG_LAM = ContinuationParameter(
 BETA = ContinuationParameter(
     name="beta",
     get=lambda p: p.beta,
-    set=lambda p, s: replace(p, beta=s),
+    set=lambda p, s: Params(p.lam, p.alpha, s, p.phase),  # = replace(p, beta=s)
     to_s=float,
     value=float,
     max_step=lambda st: math.inf,
