@@ -5,9 +5,11 @@ Each loop does, element by element and in the same order, the floating-point ope
 the numpy expressions it replaces (:func:`.hermite_simpson.evaluate` and
 :func:`.hermite_simpson.jacobian_of` with :data:`.full_sommerfeld.FULL_SOMMERFELD`, LAPACK
 dgtsv), so the values are the same; sums are numpy's pairwise summation (:func:`pairwise_sum`).
-One pass over the mesh instead of ~50 array passes: at N ~ 6000 nodes a residual, its
-Jacobian and the bordered solve take ~0.1 ms instead of ~2 ms
-(``python benchmarks/profile_solver.py``). ``error_model="numpy"``: a zero film gives inf or
+One pass over the mesh instead of ~50 array passes: at N ~ 6000 nodes a residual takes
+~0.07 ms (was ~0.7 ms) and its Jacobian ~0.2 ms (was ~0.5 ms); the tridiagonal elimination
+is latency-bound (a division on every row's dependency chain) and gains little over dgtsv,
+the border's assembly more (``python benchmarks/profile_solver.py``,
+``benchmarks/scaling.py``). ``error_model="numpy"``: a zero film gives inf or
 nan (refused by the caller through h_min), not a ZeroDivisionError, as numpy does.
 
 The equations (paper eqs. 6a-c; h = p + g - c, F = lam (h - h*)/h^3, on each interval of
