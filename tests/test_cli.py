@@ -99,12 +99,27 @@ def test_dry_json():
         (["constants", "--ahat", "-1"], "ahat"),
     ],
 )
-def test_bad_input_exit_2_one_line(args, name):
-    r = run(*args, "--json")
-    assert r.returncode == 2
-    err = r.stderr.strip().splitlines()
-    assert len(err) == 1 and name in err[0], r.stderr
-    assert "Traceback" not in r.stderr and r.stdout == ""
+def test_bad_input_exit_2_one_line(args, name, capsys):
+    # in-process (the same main() the console script calls; each subprocess costs ~2 s of
+    # imports); the process-level exit status is checked once below
+    try:
+        code = cli.main([*args, "--json"])
+    except SystemExit as exc:  # argparse's usage errors exit from inside main()
+        code = exc.code
+    out, err = capsys.readouterr()
+    assert code == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and name in lines[0], err
+    assert "Traceback" not in err and out == ""
+
+
+def test_bad_input_exit_2_from_the_process():
+    for args, name in ((["solve", "--lam", "-1"], "lam"), (["solve", "--lam", "fast"], "--lam")):
+        r = run(*args, "--json")
+        assert r.returncode == 2
+        err = r.stderr.strip().splitlines()
+        assert len(err) == 1 and name in err[0], r.stderr
+        assert "Traceback" not in r.stderr and r.stdout == ""
 
 
 def test_non_convergence_exit_3(monkeypatch, capsys):
@@ -178,18 +193,19 @@ def test_version():
     assert re.fullmatch(r"\d+\.\d+\.\d+", softlube.__version__)
 
 
-def test_default_command_takes_solve_options():
+def test_default_command_takes_solve_options(capsys):
     r = run("--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert (d["lam"], d["alpha"], d["beta"], d["phase"]) == (0.5, 0.1, 1.0, 0.0)
-    explicit = json.loads(run("solve", "--json").stdout)
+    # the rest in-process (the same main(); a subprocess costs ~2 s of imports)
+    assert cli.main(["solve", "--json"]) == 0
+    explicit = json.loads(capsys.readouterr().out)
     assert {k: d[k] for k in ("c", "h_star", "mu")} == {
         k: explicit[k] for k in ("c", "h_star", "mu")
     }
-    r = run("--lam", "2")
-    assert r.returncode == 0, r.stderr
-    rows = dict(line.split(None, 1) for line in r.stdout.strip().splitlines())
+    assert cli.main(["--lam", "2"]) == 0
+    rows = dict(line.split(None, 1) for line in capsys.readouterr().out.strip().splitlines())
     assert float(rows["lam"]) == 2.0 and float(rows["beta"]) == 1.0
 
 
@@ -490,7 +506,7 @@ def test_failure_json_is_strict_when_the_residual_is_nan(monkeypatch, capsys):
     assert d["residual"] is None and d["converged"] is False
 
 
-def test_model_cavitation_and_p_cav():
+def test_model_cavitation_and_p_cav(capsys):
     # the smooth cavitating cylinder at large lam (the Swift-Stieber regime): the film is
     # ruptured from the exit point to the right far field, so the zone's end is null in JSON
     r = run(
@@ -500,5 +516,6 @@ def test_model_cavitation_and_p_cav():
     d = _strict_json(r.stdout)
     assert d["model"] == "cavitation" and d["p_cav"] == 0.0
     assert d["cavitated_zones"][-1][1] is None and d["cavitated_zones"][-1][0] > 0
-    bad = run("solve", "--model", "cavitation", "--p-cav", "1", "--json")
-    assert bad.returncode == 2 and "p_cav" in bad.stderr and bad.stdout == ""
+    assert cli.main(["solve", "--model", "cavitation", "--p-cav", "1", "--json"]) == 2
+    out, err = capsys.readouterr()
+    assert "p_cav" in err and out == ""
