@@ -47,7 +47,14 @@ import numpy as np
 from .far_field import friction_tail, load_tail, pressure_drag_tail, pressure_tail, shear_tail
 from .params import Params, check_finite
 
-__all__ = ["check_p_cav", "fischer_burmeister", "flux", "right_state", "right_tails"]
+__all__ = [
+    "cavity_indicator",
+    "check_p_cav",
+    "fischer_burmeister",
+    "flux",
+    "right_state",
+    "right_tails",
+]
 
 
 def check_p_cav(value) -> float:
@@ -85,6 +92,21 @@ def fischer_burmeister(a, b, eps=0.0):
     da = np.where(r > 0.0, 1.0 - a / safe, 1.0 - math.sqrt(0.5))
     db = np.where(r > 0.0, 1.0 - b / safe, 1.0 - math.sqrt(0.5))
     return a + b - r, da, db
+
+
+#: the cavity indicator's ramp: s = 0 at theta = 1, 1 for theta <= 1 - THETA_RAMP
+THETA_RAMP = 1e-2
+
+
+def cavity_indicator(theta):
+    """s = clip((1 - theta)/THETA_RAMP, 0, 1) and ds/dtheta: 0 in a full film (theta = 1),
+    1 in a cavity whose liquid fraction is below 1 - THETA_RAMP (piecewise linear, so
+    semismooth; between, a continuous blend). The discrete rows use it to tell a
+    reformation interval (cavitated left node, full right node)."""
+    u = (1.0 - theta) / THETA_RAMP
+    s = np.clip(u, 0.0, 1.0)
+    s_t = np.where((u > 0.0) & (u < 1.0), -1.0 / THETA_RAMP, 0.0)
+    return s, s_t
 
 
 def _reformation_point(x_n: float, c: float, H: float, params: Params, p_cav: float) -> float:

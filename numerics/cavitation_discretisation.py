@@ -16,18 +16,33 @@ F = lam (h theta - h*)/h^3 (:func:`numerics.cavitation.flux`) and the interval's
 
 plus p_0 = T(x_0), FBn_0, the right-end row (p_n = T(x_n) where the film is full there,
 theta_n h_n = h*_n where it is ruptured: see below) and the load
-sum_i Q_i + W_tails = 4/3 (Q_i the exact integral of the Hermite cubic). The complementarity
-holds at nodes AND midpoints, so both zones are represented exactly by the same rows: in a
-full film theta = m = 1 (the full-Sommerfeld scheme, 4th order); in a cavitated zone
-p = p_cav at nodes and midpoints, whence F_i = F_{i+1} = -2 F_m, and theta h = h* is the
-discrete solution. Only intervals that contain a rupture or reformation point lose order.
+sum_i Q_i + W_tails = 4/3 (Q_i the exact integral of the Hermite cubic). In a full film
+theta = m = 1 and these are the full-Sommerfeld Hermite-Simpson rows (4th order); in a
+cavitated zone p = p_cav at nodes and midpoints, whence F_i = F_{i+1} = -2 F_m.
 
-The cavity rows leave one mode per ruptured zone: p = p_cav at nodes and midpoints only
-force F_i = F_{i+1} = -2 F_m, so F = f (a constant) through the zone, with theta h - h* =
-h^3 f/lam (a flux defect). In a zone that reaches the right end, the right-end row
-theta_n h_n = h*_n sets f = 0 (a ruptured far field: p' = 0, the flux is Couette);
-p_n = p_cav there is already the node's complementarity row. In an interior zone f is set
-by the switching intervals and is a measured discretisation error (tests).
+Cavity rows. p = p_cav at nodes and midpoints only forces F_i = F_{i+1} (= -2 F_m): F = f,
+a constant, through a zone, with theta h - h* = h^3 f/lam, a flux defect those rows leave
+free (the Lobatto IIIA scheme's marginal mode on the index-2 cavity equation 0 = F(theta));
+at (lam, alpha, beta) = (5, 0.1, 1) an interior zone carried max |theta h/h* - 1| = 0.54. A
+zone that reaches the right end is pinned by the right-end row theta_n h_n = h*_n. So on an
+interval whose left node is cavitated the midpoint row is instead
+
+    g_i = theta_i - h*_i/h_i = 0          (F_i = 0: the Couette flux, upwind)
+
+and m_i is set by HS_i alone: in a zone F = 0 at every node, so theta h = h* node by node;
+on the reformation interval (left node cavitated, right full) m_i carries the sub-interval
+reformation point, and the rupture interval (left node full) keeps FBm_i, so a rupture gets
+the two conditions p = p_cav, p' = 0 as at the exit. The switch is the blend
+
+    MID_i = w_i g_i + (1 - w_i) FBm_i,   w_i = s_i = clip((1 - theta_i)/THETA_RAMP, 0, 1)
+
+(:func:`numerics.cavitation.cavity_indicator`): w = 0 on full nodes, so full-film rows are
+the plain ones; w = 1 where theta_i <= 1 - THETA_RAMP; between (the first nodes after a
+rupture, theta ~ 1) a blend, harmless since g_i = FBm_i = 0 there at F = 0. The blend is
+used at the target only (``reformation_rows``, also with every smoothing off): along the
+continuation path zones are born, merge and move, and a row that switches with theta stalled
+the semismooth steps there (lam = 0.05, beta = 0: a 2-cycle at the rupture node); the path
+keeps the plain rows and the target's exact solve removes the zone defect.
 
 Jacobian: sparse core (c excluded) + border, solved with one sparse LU (SuperLU) for two
 right-hand sides and a scalar Schur complement: O(n) per Newton step.
@@ -41,7 +56,7 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
-from .cavitation import fischer_burmeister, flux, right_state, right_tails
+from .cavitation import cavity_indicator, fischer_burmeister, flux, right_state, right_tails
 from .far_field import load_tail, pressure_tail
 from .full_sommerfeld import LOAD
 from .mesh import Mesh
@@ -162,6 +177,7 @@ def residual_and_jacobian(
     P_s: float,
     jacobian: bool = True,
     smoothing=None,
+    reformation_rows: bool = True,
 ):
     """Residual (ordered: BC_L, FBn_0, per interval [HS, FBm, copy, FBn], BC_R, load) and
     the bordered :class:`CavJacobian` (None when ``jacobian`` is False).
@@ -172,6 +188,7 @@ def residual_and_jacobian(
     p, th, H, m, c = unpack(z)
     n = p.size - 1
     d = mesh.d
+    Hl = H[:-1]
     v = interval_state(mesh, z, lam)
     FL, FR, Fm, pm = v["FL"], v["FR"], v["Fm"], v["pm"]
     x0, xn = mesh.x[0], mesh.x[-1]
@@ -184,13 +201,21 @@ def residual_and_jacobian(
     e_n, e_m = (0.0, 0.0) if smoothing is None else smoothing
     fbn, fbn_a, fbn_b = fischer_burmeister((p - p_cav) / P_s, 1.0 - th, e_n)
     fbm, fbm_a, fbm_b = fischer_burmeister((pm - p_cav) / P_s, 1.0 - m, e_m)
+    # cavity rows: w_i = s_i is 1 on an interval whose left node is cavitated, 0 where it
+    # is full (s = cavity indicator); the smoothed rows of the continuation path keep
+    # w = 0 (see the module docstring)
+    s, s_t = cavity_indicator(th)
+    exact = smoothing is None and reformation_rows
+    w = s[:-1] if exact else np.zeros(n)
+    gL = th[:-1] - Hl / v["hL"]  # flux defect (theta h - h*)/h at the left node
+    mid = w * gL + (1.0 - w) * fbm
 
     N = 4 * n + 3
     r = np.empty(N + 1)
     r[0] = p[0] - T0
     r[1] = fbn[0]
     r[2 : N - 1 : 4] = p[1:] - p[:-1] - d * (FL + 4.0 * Fm + FR) / 6.0
-    r[3 : N - 1 : 4] = fbm
+    r[3 : N - 1 : 4] = mid
     r[4 : N - 1 : 4] = H[1:] - H[:-1]
     r[5 : N - 1 : 4] = fbn[1:]
     # right end: full film -> p_n = T(x_n); ruptured -> the cavity's far field theta h = h*
@@ -237,9 +262,15 @@ def residual_and_jacobian(
         if k == 4:
             val = val + 1.0
         add(hs, i4 + k, val * np.ones(n))
-    for k, val in pm_cols.items():  # FBm rows
-        add(hs + 1, i4 + k, fbm_a / P_s * val)
-    add(hs + 1, i4 + 3, -fbm_b)
+    om = 1.0 - w
+    for k, val in pm_cols.items():  # midpoint rows: (1 - w) FBm + w gL + (gL - FBm) dw
+        add(hs + 1, i4 + k, om * fbm_a / P_s * val)
+    add(hs + 1, i4 + 3, -om * fbm_b)
+    gL_h = Hl / v["hL"] ** 2  # d gL/d h_L
+    add(hs + 1, i4 + 0, w * gL_h)
+    add(hs + 1, i4 + 1, w)
+    add(hs + 1, i4 + 2, -w / v["hL"])
+    add(hs + 1, i4 + 1, (gL - fbm) * exact * s_t[:-1])  # (gL - FBm) dw/dtheta_i
     add(hs + 2, i4 + 6, np.ones(n))  # copy rows
     add(hs + 2, i4 + 2, -np.ones(n))
     add(hs + 3, i4 + 4, fbn_a[1:] / P_s)  # FBn rows
@@ -257,7 +288,7 @@ def residual_and_jacobian(
     b = np.zeros(N)
     b[0] = -T0c
     b[2 : N - 1 : 4] = -d / 6.0 * (-v["FLh"] + 4.0 * Fm_c - v["FRh"])
-    b[3 : N - 1 : 4] = fbm_a / P_s * pm_c
+    b[3 : N - 1 : 4] = om * fbm_a / P_s * pm_c - w * gL_h
     b[N - 1] = -Tnc if right_full else -H[-1] / hn**2
     l = np.zeros(N)
     d2 = d * d / 12.0

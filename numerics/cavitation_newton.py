@@ -48,6 +48,7 @@ class CavProblem:
     P_s: float
     eps: float = 0.0
     x_smooth: float = 0.0
+    reformation_rows: bool = True
 
     def residual(self, mesh, z, jacobian=True):
         sm = None
@@ -57,7 +58,14 @@ class CavProblem:
                 self.eps * (np.abs(mesh.xm) <= self.x_smooth),
             )
         return residual_and_jacobian(
-            mesh, z, self.params, self.p_cav, self.P_s, jacobian, smoothing=sm
+            mesh,
+            z,
+            self.params,
+            self.p_cav,
+            self.P_s,
+            jacobian,
+            smoothing=sm,
+            reformation_rows=self.reformation_rows,
         )
 
 

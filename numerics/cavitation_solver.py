@@ -117,11 +117,14 @@ class _Path:
         self.p_cav, self.kappa, self.iterations = p_cav, kappa, 0
         self.settings, self.x_hat = settings, settings.x_hat
         self.eps = EPS_PATH
+        #: the reformation rows (cavitation_discretisation) are switched on at the target
+        #: only; along the path the plain midpoint rows follow zones that are born and move
+        self.at_target = False
 
     def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
         c = unpack(z)[4]
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
-        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s)
+        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, self.at_target)
         z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
         self.iterations += it
         return m, z
@@ -336,6 +339,10 @@ def solve_cavitation(
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < lam0:
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
+    if path.eps == 0.0:  # a path on the exact rows: solve once more with the target's rows
+        path.at_target = True
+        m, z = _exact_on(path, m, z, params, "cavitation reformation rows", 1e-9)
+    path.at_target = True
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
     kappa = (2880.0 * tol / 2000.0) ** 0.2
     step_tol = min(1e-11, 1e-3 * tol)

@@ -11,25 +11,39 @@ import pytest
 
 from softlube import numerics as n
 from softlube.asymptotics import swift_stieber as ss
+from softlube.numerics import cavitation
 from softlube.numerics import cavitation_discretisation as cd
 from softlube.numerics.mesh import make_mesh
 
 
-@pytest.mark.parametrize(("p_cav", "eps"), [(0.0, 0.0), (-0.05, 0.0), (0.0, 0.05)])
-def test_jacobian_matches_finite_differences(p_cav, eps):
+@pytest.mark.parametrize(
+    ("p_cav", "eps", "mixed"),
+    [(0.0, 0.0, False), (-0.05, 0.0, False), (0.0, 0.05, False), (0.0, 0.0, True)],
+)
+def test_jacobian_matches_finite_differences(p_cav, eps, mixed):
     # a generic state: every complementarity pair away from (0, 0), the right end ruptured
     # (p_cav = 0: T(x_n) < 0) or full (p_cav = -0.05 < T(x_n) = -8e-5)
     P = n.Params(2.0, 0.3, 0.4, 0.2)
     rng = np.random.default_rng(0)
     x = np.sort(np.concatenate([[-20, 20], rng.uniform(-20, 20, 30)]))
     m = make_mesh(x, P)
+    theta = 1 - 0.3 * rng.random(x.size)
+    if mixed:
+        # the cavity rows' blend: full nodes (theta > 1, indicator s = 0), nodes on
+        # the indicator's ramp (1 - THETA_RAMP < theta < 1) and cavitated nodes (s = 1),
+        # in every order, each away from the ramp's kinks by more than the FD step
+        r = cavitation.THETA_RAMP
+        theta = rng.choice([1.0 + r, 1.0 - 0.5 * r, 0.7], x.size) + 0.1 * r * rng.random(x.size)
     z = cd.pack(
         0.5 * np.exp(-(x**2)) + 0.1 * rng.standard_normal(x.size),
-        1 - 0.3 * rng.random(x.size),
+        theta,
         np.full(x.size, 0.8),
         1 - 0.3 * rng.random(x.size - 1),
         0.3,
     )
+    if mixed:  # the blend's weight w_i = s_i takes each of its values 0, 1 and between
+        w = cavitation.cavity_indicator(theta)[0][:-1]
+        assert (w == 1).any() and ((w > 0) & (w < 1)).any() and (w == 0).any()
     # eps > 0: the smoothed Fischer-Burmeister rows of the continuation path (here on the
     # nodes and midpoints with |x| < 10 only, as the solver's window does)
     sm = None if eps == 0.0 else (eps * (np.abs(m.x) < 10), eps * (np.abs(m.xm) < 10))
