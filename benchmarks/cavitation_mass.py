@@ -27,6 +27,7 @@ def main(argv=None):
     ap.add_argument("scene", nargs="*", type=float)
     ap.add_argument("--tol", type=float, default=1e-6)
     ap.add_argument("--p-cav", type=float, default=0.0)
+    ap.add_argument("--save", help="write x, p, h, theta, c, h* to this .npz")
     a = ap.parse_args(argv)
     lam, alpha, beta = a.scene if a.scene else (5.0, 0.1, 1.0)
     t0 = time.perf_counter()
@@ -37,6 +38,8 @@ def main(argv=None):
         f"h*={s.h_star:.10g} mu={s.mu:.10g} nodes={s.nodes} estimate={s.error_estimate:.2e} "
         f"iterations={s.iterations} wall={wall:.1f} s (load {os.getloadavg()[0]:.2f})"
     )
+    if a.save:
+        np.savez(a.save, x=s.x, p=s.p, h=s.h, theta=s.theta, c=s.c, h_star=s.h_star, lam=lam)
     d = mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
     cav = s.theta < 1.0 - 1e-9
     for (x0, x1), e in zip(s.cavitated_zones, d, strict=True):

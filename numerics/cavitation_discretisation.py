@@ -39,7 +39,8 @@ the two conditions p = p_cav, p' = 0 as at the exit. The switch is the blend
 (:func:`numerics.cavitation.cavity_indicator`): w = 0 on full nodes, so full-film rows are
 the plain ones; w = 1 where theta_i <= 1 - THETA_RAMP; between (the first nodes after a
 rupture, theta ~ 1) a blend, harmless since g_i = FBm_i = 0 there at F = 0. The blend is
-used at the target only (``reformation_rows``, also with every smoothing off): along the
+used at the target only (``cavity_weight`` 1 there, 0 along the path and with any smoothing
+on; the target's first exact solve raises it 0 -> 1 in steps if 1 at once fails): along the
 continuation path zones are born, merge and move, and a row that switches with theta stalled
 the semismooth steps there (lam = 0.05, beta = 0: a 2-cycle at the rupture node); the path
 keeps the plain rows and the target's exact solve removes the zone defect.
@@ -177,13 +178,16 @@ def residual_and_jacobian(
     P_s: float,
     jacobian: bool = True,
     smoothing=None,
-    reformation_rows: bool = True,
+    cavity_weight: float = 1.0,
 ):
     """Residual (ordered: BC_L, FBn_0, per interval [HS, FBm, copy, FBn], BC_R, load) and
     the bordered :class:`CavJacobian` (None when ``jacobian`` is False).
 
     ``smoothing``: None (the exact complementarity) or a pair (eps at the nodes, eps at the
-    midpoints) of the smoothed Fischer-Burmeister function (a continuation device)."""
+    midpoints) of the smoothed Fischer-Burmeister function (a continuation device).
+    ``cavity_weight``: k in w_i = k s_i (1 - s_{i+1}) of the reformation rows (1: the
+    scheme; 0: the plain midpoint rows of the continuation path), or an array: the weights
+    w_i themselves, held fixed (the solver's outer loop, see cavitation_solver)."""
     lam = params.lam
     p, th, H, m, c = unpack(z)
     n = p.size - 1
@@ -201,13 +205,18 @@ def residual_and_jacobian(
     e_n, e_m = (0.0, 0.0) if smoothing is None else smoothing
     fbn, fbn_a, fbn_b = fischer_burmeister((p - p_cav) / P_s, 1.0 - th, e_n)
     fbm, fbm_a, fbm_b = fischer_burmeister((pm - p_cav) / P_s, 1.0 - m, e_m)
-    # cavity rows: w_i = s_i is 1 on an interval whose left node is cavitated, 0 where it
-    # is full (s = cavity indicator); the smoothed rows of the continuation path keep
-    # w = 0 (see the module docstring)
+    # reformation rows: w_i = s_i (1 - s_{i+1}) is 1 on an interval whose left node is
+    # cavitated and right node full, 0 elsewhere (s = cavity indicator); the smoothed rows
+    # of the continuation path keep w = 0 (see the module docstring)
     s, s_t = cavity_indicator(th)
-    exact = smoothing is None and reformation_rows
-    w = s[:-1] if exact else np.zeros(n)
-    gL = th[:-1] - Hl / v["hL"]  # flux defect (theta h - h*)/h at the left node
+    fixed = not np.isscalar(cavity_weight)
+    k_w = 0.0 if fixed else cavity_weight  # a fixed w has no partials
+    w = np.asarray(cavity_weight) if fixed else k_w * s[:-1] * (1.0 - s[1:])
+    # flux defect (theta h - h*)/max(h, h*) at the left node: theta - h*/h in a cavity
+    # (h >= h* there), bounded by 1 in a full film where h << h*
+    big = v["hL"] >= Hl
+    den = np.where(big, v["hL"], Hl)
+    gL = (th[:-1] * v["hL"] - Hl) / den
     mid = w * gL + (1.0 - w) * fbm
 
     N = 4 * n + 3
@@ -266,11 +275,16 @@ def residual_and_jacobian(
     for k, val in pm_cols.items():  # midpoint rows: (1 - w) FBm + w gL + (gL - FBm) dw
         add(hs + 1, i4 + k, om * fbm_a / P_s * val)
     add(hs + 1, i4 + 3, -om * fbm_b)
-    gL_h = Hl / v["hL"] ** 2  # d gL/d h_L
+    # partials of gL wrt h_L, theta_L, h*_L on each side of the kink h = h*
+    gL_h = np.where(big, Hl / v["hL"] ** 2, th[:-1] / Hl)
+    gL_t = v["hL"] / den
+    gL_H = np.where(big, -1.0 / v["hL"], -th[:-1] * v["hL"] / Hl**2)
     add(hs + 1, i4 + 0, w * gL_h)
-    add(hs + 1, i4 + 1, w)
-    add(hs + 1, i4 + 2, -w / v["hL"])
-    add(hs + 1, i4 + 1, (gL - fbm) * exact * s_t[:-1])  # (gL - FBm) dw/dtheta_i
+    add(hs + 1, i4 + 1, w * gL_t)
+    add(hs + 1, i4 + 2, w * gL_H)
+    jump = (gL - fbm) * k_w  # times d(s_i (1 - s_{i+1}))
+    add(hs + 1, i4 + 1, jump * (1.0 - s[1:]) * s_t[:-1])
+    add(hs + 1, i4 + 5, -jump * s[:-1] * s_t[1:])
     add(hs + 2, i4 + 6, np.ones(n))  # copy rows
     add(hs + 2, i4 + 2, -np.ones(n))
     add(hs + 3, i4 + 4, fbn_a[1:] / P_s)  # FBn rows

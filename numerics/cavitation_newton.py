@@ -48,7 +48,7 @@ class CavProblem:
     P_s: float
     eps: float = 0.0
     x_smooth: float = 0.0
-    reformation_rows: bool = True
+    cavity_weight: float | np.ndarray = 1.0
 
     def residual(self, mesh, z, jacobian=True):
         sm = None
@@ -65,7 +65,7 @@ class CavProblem:
             self.P_s,
             jacobian,
             smoothing=sm,
-            reformation_rows=self.reformation_rows,
+            cavity_weight=self.cavity_weight,
         )
 
 

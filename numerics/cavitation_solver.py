@@ -24,7 +24,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .cavitation import check_p_cav, right_tails
+from .cavitation import cavity_indicator, check_p_cav, right_tails
 from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
 from .errors import ConvergenceError
@@ -44,6 +44,18 @@ LAM_RIGID = 100.0
 EPS_PATH = 1e-3
 EPS_FLOOR = 1e-8  # the ladder's last smoothed level before eps = 0
 EPS_RESTART = EPS_PATH  # the ladder start when an exact solve from a carried state fails
+#: the reformation rows (cavitation_discretisation) are on at the target at ladder levels
+#: eps <= EPS_CAVITY_ROWS: 0, the exact level only
+EPS_CAVITY_ROWS = 0.0
+OUTER_MAX = 8  # active-set updates of the reformation rows' weights per solve
+
+
+def reformation_weights(z, k_w: float = 1.0) -> np.ndarray:
+    """w_i = k_w s_i (1 - s_{i+1}) of the reformation rows at the state z."""
+    s = cavity_indicator(unpack(z)[1])[0]
+    return k_w * s[:-1] * (1.0 - s[1:])
+
+
 #: 2^q - 1 with q = 1. Measured on fixed meshes (benchmarks/cavitation_order.py: the tol-1e-6
 #: mesh of lam = 1000, alpha = 0.1, beta = 0 with every interval split in 1, 2, 4, 8):
 #: observed orders 1.52/1.76 (c), 1.69/1.81 (h*), 0.73/1.61 (mu), and between splits 4
@@ -117,17 +129,46 @@ class _Path:
         self.p_cav, self.kappa, self.iterations = p_cav, kappa, 0
         self.settings, self.x_hat = settings, settings.x_hat
         self.eps = EPS_PATH
-        #: the reformation rows (cavitation_discretisation) are switched on at the target
-        #: only; along the path the plain midpoint rows follow zones that are born and move
-        self.at_target = False
+        #: weight of the cavity rows (cavitation_discretisation): 1 at the target only;
+        #: along the path the plain midpoint rows follow zones that are born and move
+        self.cavity_weight = 0.0
 
     def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
         c = unpack(z)[4]
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
-        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, self.at_target)
-        z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
-        self.iterations += it
-        return m, z
+        k_w = self.cavity_weight if self.eps <= EPS_CAVITY_ROWS else 0.0
+        if k_w == 0.0:
+            prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
+            z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
+            self.iterations += it
+            return m, z
+        # the reformation rows' weights w held fixed within a Newton solve (the indicator's
+        # kinks at theta = 1 made semismooth Newton cycle at the rupture nodes), updated
+        # from the solution until they no longer change: an active-set outer loop; from a
+        # state carried to a new mesh the weights can be far off, so when that fails the
+        # plain rows are solved first (as along the path) and the loop starts there
+        try:
+            return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
+        except ConvergenceError:
+            prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
+            z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
+            self.iterations += it
+            return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
+
+    def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
+        for _ in range(OUTER_MAX):
+            w = reformation_weights(z, k_w)
+            prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, w)
+            z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
+            self.iterations += it
+            if np.abs(reformation_weights(z, k_w) - w).max() <= 1e-12:
+                return m, z
+        raise ConvergenceError(
+            f"the reformation rows' weights did not settle in {OUTER_MAX} outer iterations",
+            iterations=self.iterations,
+            params=params.to_dict(),
+            stage=stage,
+        )
 
     def remesh(self, m, z, params, stage, kappa=None, step_tol=1e-9):
         X = _half_width(unpack(z)[4], params.beta, self.x_hat)
@@ -339,10 +380,7 @@ def solve_cavitation(
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < lam0:
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
-    if path.eps == 0.0:  # a path on the exact rows: solve once more with the target's rows
-        path.at_target = True
-        m, z = _exact_on(path, m, z, params, "cavitation reformation rows", 1e-9)
-    path.at_target = True
+    path.cavity_weight = 1.0
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
     kappa = (2880.0 * tol / 2000.0) ** 0.2
     step_tol = min(1e-11, 1e-3 * tol)
