@@ -42,6 +42,7 @@ def quantities(params, sol, k: int):
     m, z = interpolate(m0, z0, params, split(sol.x, k))
     path = cs._Path(sol.p_cav, 1.0, DEFAULT_SETTINGS)
     path.eps = 0.0
+    path.cavity_weight = 1.0  # the scheme's reformation rows, as at the solver's target
     m, z = path.solve(m, z, params, "order study", step_tol=1e-13, max_iter=60)
     return cs._scalars(m, z, params, sol.p_cav), m.x.size
 

@@ -304,10 +304,10 @@ def _scalars(m, z, params, p_cav):
 
 
 #: Largest cavity flux defect max |theta h/h* - 1| a returned solution may carry. Not an
-#: accuracy claim: a guard against the scheme's known interior-zone defect (the zone's
-#: flux is left free by the node complementarity, an odd-even mode). Measured at (lam,
-#: alpha, beta) = (5, 0.1, 1), tol 1e-6: 0.54 in the interior zone (0.746, 0.803), 3.0e-5 in
-#: the exit zone of the same solution; smooth cylinders: theta h = h* to 5.7e-12.
+#: accuracy claim: a guard against the plain rows' interior-zone defect (0.54 at (lam,
+#: alpha, beta) = (5, 0.1, 1)), which the reformation rows remove (1.4e-12 in that zone,
+#: 1.7e-5 in its exit zone; smooth cylinders 1e-8 or less): it refuses any answer where
+#: they did not, e.g. a zone whose last node lies on the indicator's ramp.
 MASS_DEFECT_LIMIT = 1e-3
 
 
@@ -356,8 +356,8 @@ def solve_cavitation(
 
     Raises ``ConvergenceError`` (stage "cavitation mass conservation") when a cavitated zone
     of the converged discrete solution does not conserve mass (:func:`mass_defects` above
-    ``MASS_DEFECT_LIMIT``): on patterned scenes the scheme's interior zones can carry an
-    O(1) flux defect (numerics/NOTES.md), and such an answer is not returned.
+    ``MASS_DEFECT_LIMIT``; a guard: the reformation rows make interior zones conserve mass,
+    numerics/NOTES.md), and such an answer is not returned.
     ``check_mass=False`` returns it anyway, for diagnosing the defect."""
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
