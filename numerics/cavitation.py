@@ -47,7 +47,14 @@ import numpy as np
 from .far_field import friction_tail, load_tail, pressure_drag_tail, pressure_tail, shear_tail
 from .params import Params, check_finite
 
-__all__ = ["check_p_cav", "fischer_burmeister", "flux", "right_state", "right_tails"]
+__all__ = [
+    "cavity_indicator",
+    "check_p_cav",
+    "fischer_burmeister",
+    "flux",
+    "right_state",
+    "right_tails",
+]
 
 
 def check_p_cav(value) -> float:
@@ -85,6 +92,25 @@ def fischer_burmeister(a, b, eps=0.0):
     da = np.where(r > 0.0, 1.0 - a / safe, 1.0 - math.sqrt(0.5))
     db = np.where(r > 0.0, 1.0 - b / safe, 1.0 - math.sqrt(0.5))
     return a + b - r, da, db
+
+
+#: the cavity indicator's dead zone and ramp: s = 0 for theta >= 1 - THETA_DEAD, rising
+#: linearly to 1 at theta = 1 - THETA_DEAD - THETA_RAMP
+THETA_DEAD = 0.0
+THETA_RAMP = 1e-2
+
+
+def cavity_indicator(theta):
+    """s = clip((1 - THETA_DEAD - theta)/THETA_RAMP, 0, 1) and ds/dtheta.
+
+    0 in a full film (theta = 1) and on nodes within THETA_DEAD of it (so a Newton iterate
+    that dips a full node's theta below 1 switches nothing), 1 in a cavity whose liquid
+    fraction is below 1 - THETA_DEAD - THETA_RAMP; piecewise linear, so semismooth. The
+    discrete rows use it to pick the cavity row on intervals with a cavitated left node."""
+    u = (1.0 - THETA_DEAD - theta) / THETA_RAMP
+    s = np.clip(u, 0.0, 1.0)
+    s_t = np.where((u > 0.0) & (u < 1.0), -1.0 / THETA_RAMP, 0.0)
+    return s, s_t
 
 
 def _reformation_point(x_n: float, c: float, H: float, params: Params, p_cav: float) -> float:
