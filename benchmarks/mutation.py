@@ -198,6 +198,39 @@ MUTANTS = [
         CORE,
         "mu = (3/4) drag factor",
     ),
+    # the compiled loops the full-Sommerfeld Newton step runs (numerics/kernels.py)
+    (
+        "kern_simpson",
+        "numerics/kernels.py",
+        "r[2 * i + 1] = p1 - p0 - di * (FL + 4.0 * Fm + FR) / 6.0",
+        "r[2 * i + 1] = p1 - p0 - di * (FL + 2.0 * Fm + FR) / 4.0",
+        CORE,
+        "compiled collocation weights (order 4 -> 2)",
+    ),
+    (
+        "kern_load",
+        "numerics/kernels.py",
+        "q[i] = di * 0.5 * (p0 + p1) + di * di * (FL - FR) / 12.0",
+        "q[i] = di * 0.5 * (p0 + p1) + di * di * (FL - FR) / 10.0",
+        CORE,
+        "compiled load-integral coefficient",
+    ),
+    (
+        "kern_jac_c",
+        "numerics/kernels.py",
+        "pm_c = di * (-FhL + FhR) / 8.0",
+        "pm_c = di * (FhL - FhR) / 8.0",
+        CORE,
+        "compiled Jacobian: midpoint dp/dc sign (Newton slows, answers unchanged)",
+    ),
+    (
+        "kern_jac_du",
+        "numerics/kernels.py",
+        "du[k + 1] = 1.0 - di * (4.0 * Fm_pj + FhR) / 6.0",
+        "du[k + 1] = 1.0 - di * (2.0 * Fm_pj + FhR) / 6.0",
+        CORE,
+        "compiled Jacobian: superdiagonal weight",
+    ),
     # -- estimates, tolerances, domain, meshes ------------------------------------------
     (
         "richardson_15",
