@@ -138,10 +138,7 @@ class _Path:
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
         k_w = self.cavity_weight if self.eps <= EPS_CAVITY_ROWS else 0.0
         if k_w == 0.0:
-            prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
-            z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
-            self.iterations += it
-            return m, z
+            return m, self._plain(m, z, params, stage, step_tol, max_iter, x_s)
         # the reformation rows' weights w held fixed within a Newton solve (the indicator's
         # kinks at theta = 1 made semismooth Newton cycle at the rupture nodes), updated
         # from the solution until they no longer change: an active-set outer loop; from a
@@ -150,19 +147,26 @@ class _Path:
         try:
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
         except ConvergenceError:
-            prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
-            z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
-            self.iterations += it
+            z = self._plain(m, z, params, stage, step_tol, max_iter, x_s)
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
 
+    def _plain(self, m, z, params, stage, step_tol, max_iter, x_s):
+        """One Newton solve with the plain midpoint rows (no reformation rows)."""
+        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
+        z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
+        self.iterations += it
+        return z
+
     def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
+        w = reformation_weights(z, k_w)
         for _ in range(OUTER_MAX):
-            w = reformation_weights(z, k_w)
             prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, w)
             z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
             self.iterations += it
-            if np.abs(reformation_weights(z, k_w) - w).max() <= 1e-12:
+            w_next = reformation_weights(z, k_w)
+            if np.abs(w_next - w).max() <= 1e-12:
                 return m, z
+            w = w_next
         raise ConvergenceError(
             f"the reformation rows' weights did not settle in {OUTER_MAX} outer iterations",
             iterations=self.iterations,
