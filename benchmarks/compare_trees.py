@@ -1,7 +1,8 @@
 """Same answers, same speed? Two source trees of softlube solved case by case in one run.
 
-    python benchmarks/compare_trees.py --before DIR [--after DIR] [--cases grid,paper]
-                                       [--tol 1e-8] [--repeat 1] [--out results/compare_trees.jsonl]
+    python benchmarks/compare_trees.py --before DIR [--after DIR] [--cases grid,paper,random]
+                                       [--n-random 40] [--seed 0] [--tol 1e-8] [--repeat 1]
+                                       [--out results/compare_trees.jsonl]
 
 DIR is a checkout of softlube (e.g. `git worktree add ../before <commit>`): either the
 layout with top-level packages (`import numerics`, before 0.2) or the current one (the
@@ -10,7 +11,9 @@ runs in its own worker process; the two solve each case one after the other, alt
 which goes first, so the machine's load falls on both alike; with --repeat K each side
 solves each case K times (alternating) and the smallest CPU time is kept. Finished rows are appended
 to the JSONL file (an interrupted run resumes). Reports the largest relative difference
-over (c, h*, mu) and the distribution of the CPU-time ratio after/before (CPU time of
+over (c, h*, mu), that difference against the sum of the two solves' error estimates
+(a change within the estimates is a change within the accuracy contract), and the
+distribution of the CPU-time ratio after/before (CPU time of
 the worker process: less sensitive than wall time to other load on a shared machine).
 """
 
@@ -66,20 +69,23 @@ def _solve(case, tol):
         "mu": s.mu,
         "wall_s": s.wall_s,
         "cpu_s": time.process_time() - c0,
+        "error_estimate": s.error_estimate,
         "nodes": s.nodes,
         "iterations": s.iterations,
         "file": n.__file__,
     }
 
 
-def _cases(names):
-    from softlube.numerics.reference_problems import BOX_GRID, PAPER_PANEL
+def _cases(names, n_random=40, seed=0):
+    from softlube.numerics.reference_problems import BOX_GRID, PAPER_PANEL, random_box
 
     out = []
     if "paper" in names:
         out += [("paper", k, p) for k, p in PAPER_PANEL.items()]
     if "grid" in names:
         out += [("grid", f"{p.lam:g},{p.alpha:g},{p.beta:g},{p.phase:g}", p) for p in BOX_GRID]
+    if "random" in names:
+        out += [("random", f"{seed}:{i}", p) for i, p in enumerate(random_box(n_random, seed))]
     return out
 
 
@@ -96,7 +102,9 @@ def main(argv=None):
         default=str(Path(__file__).resolve().parent.parent),
         help="checkout of the tree under test (default: this one)",
     )
-    ap.add_argument("--cases", default="paper,grid", help="comma list of: paper, grid")
+    ap.add_argument("--cases", default="paper,grid", help="comma list of: paper, grid, random")
+    ap.add_argument("--n-random", type=int, default=40, help="random-box scenes (cases random)")
+    ap.add_argument("--seed", type=int, default=0, help="random_box seed (cases random)")
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--repeat", type=int, default=1, help="solves per case and side (min time)")
     ap.add_argument("--out", default="results/compare_trees.jsonl")
@@ -114,7 +122,7 @@ def main(argv=None):
         for side, root in (("before", a.before), ("after", a.after))
     }
     try:
-        for i, (group, name, p) in enumerate(_cases(a.cases.split(","))):
+        for i, (group, name, p) in enumerate(_cases(a.cases.split(","), a.n_random, a.seed)):
             if (group, name) in done:
                 continue
             case = (p.lam, p.alpha, p.beta, p.phase)
@@ -152,9 +160,16 @@ def main(argv=None):
         tb = sum(r["before"]["cpu_s"] for r in g)
         ta = sum(r["after"]["cpu_s"] for r in g)
         same_iters = sum(r["before"]["iterations"] == r["after"]["iterations"] for r in g)
+        est = [
+            r["before"].get("error_estimate", float("nan"))
+            + r["after"].get("error_estimate", float("nan"))
+            for r in g
+        ]
+        ratio_est = max(d / e for d, e in zip(diffs, est, strict=True))
         print(
             f"{group}: {len(g)} cases, max relative difference over (c, h*, mu) "
-            f"{max(diffs):.2e}; identical iteration counts {same_iters}/{len(g)}; CPU-time "
+            f"{max(diffs):.2e} (largest difference/(sum of the two estimates) "
+            f"{ratio_est:.2f}); identical iteration counts {same_iters}/{len(g)}; CPU-time "
             f"ratio after/before median {statistics.median(ratios):.3f}, "
             f"quartiles {ratios[len(ratios) // 4]:.3f}-{ratios[3 * len(ratios) // 4]:.3f}, "
             f"total {ta:.1f} s / {tb:.1f} s = {ta / tb:.3f}"

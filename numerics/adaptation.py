@@ -26,7 +26,16 @@ from .hermite_simpson import System, interval_values, pack, unpack
 from .params import Params
 from .settings import SolverSettings
 
-__all__ = ["adapted_nodes", "fourth_derivative", "interpolate_solution"]
+__all__ = [
+    "NODE_CAP_STAGE",
+    "adapted_nodes",
+    "fourth_derivative",
+    "interpolate_solution",
+]
+
+NODE_CAP_STAGE = "mesh adaptation"
+"""The stage of the ConvergenceError raised when a mesh would exceed settings.max_nodes
+(continuation does not retry it with a smaller step: the branch needs those nodes)."""
 
 
 def _merged(system: System, z: np.ndarray):
@@ -139,7 +148,7 @@ def equidistribute_capped(y, rho, params: Params, settings: SolverSettings) -> n
             f"adapted mesh would need {int(total)} nodes "
             f"(> settings.max_nodes = {settings.max_nodes})",
             params=params.to_dict(),
-            stage="mesh adaptation",
+            stage=NODE_CAP_STAGE,
         )
     return _equidistribute(y, rho)
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import math
 
+from .adaptation import NODE_CAP_STAGE
 from .arclength import arclength_continuation
 from .branch import Context, ContinuationParameter, remesh, tangent
 from .errors import ConvergenceError
@@ -59,6 +60,8 @@ def natural_continuation(
             ctx.iterations += res.iterations
             system, z = remesh(snew, res.z, ctx, stage)
         except ConvergenceError as exc:
+            if exc.stage == NODE_CAP_STAGE:  # a smaller step needs as many nodes: give up
+                raise
             ctx.last_residual = exc.residual
             ctx.iterations += exc.iterations  # failed attempts count against the budget
             failures += 1

@@ -167,7 +167,11 @@ def solve_newton(
         attempts.append(("solution", start.params.lam))
     attempts += [("rigid", lam0) for lam0 in start_speeds(params, st)]
     for kind, lam0 in attempts:
-        ctx = Context(kappa=_kappa(max(tol, st.kappa_tol_path), st), settings=st, model=model)
+        ctx = Context(
+            kappa=_kappa(max(tol, st.kappa_tol_path), st),
+            settings=replace(st, n_pattern=st.path_n_pattern),
+            model=model,
+        )
         try:
             if kind == "solution":
                 system, z = _continue_from(params, start, ctx)
@@ -199,6 +203,7 @@ def solve_newton(
             stage=first_error.stage,
         )
     ctx.iterations += spent
+    ctx.settings = st  # the target's meshes have the full pattern floor
     # 4. refinement to tol, at params exactly (the path ends at exp(log lam), not lam)
     system = System(system.mesh, params, model)
     kappa = _kappa(tol, st)

@@ -67,7 +67,7 @@ class SolverSettings:
     """Below this step with no converging corrector the branch is declared lost."""
     arc_remesh_every: int = 3
     """Remesh on the branch after every k-th accepted arclength step."""
-    arc_corrector_tol: float = 1e-9
+    arc_corrector_tol: float = 1e-7
     """Scaled-step tolerance of the arclength corrector (the target is re-solved)."""
     arc_corrector_iter: int = 15
     """Iterations of one arclength corrector."""
@@ -96,6 +96,11 @@ class SolverSettings:
     # -- meshes and refinement -----------------------------------------------------------
     n_pattern: int = 12
     """Nodes per pattern period everywhere the pattern matters (never aliased)."""
+    path_n_pattern: int = 6
+    """The same floor on the continuation path's meshes (half: 3 per period where the
+    pattern is weak): the path only has to stay on the branch, the target is re-solved on
+    meshes with the full floor. lam = 1e-3, alpha = 0.1, beta = 1: ~4100 -> ~2950 nodes
+    per path mesh, c and mu within 2e-10 of the path with the full floor (estimate 7.5e-10)."""
     weak_pattern: float = 0.01
     """Where |beta|/2 < 0.01 h the pattern is a weak perturbation: half the floor."""
     far_spacing: float = 0.15
@@ -142,6 +147,7 @@ class SolverSettings:
             "arc_max_steps",
             "newton_max_iter",
             "n_pattern",
+            "path_n_pattern",
             "max_refinements",
             "max_nodes",
             "kappa_nodes",
