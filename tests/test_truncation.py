@@ -60,13 +60,29 @@ def wide_long_wave():
 
 @pytest.mark.parametrize("x_hat", [10.0, 20.0, 30.0, 45.0])
 def test_truncation_estimate_tracks_the_measured_truncation_error(wide_long_wave, x_hat):
-    _, _, q_ref = restricted(wide_long_wave, 90.0)
-    system, z, q = restricted(wide_long_wave, x_hat)
+    ref = wide_long_wave
+    _, _, q_ref = restricted(ref, 90.0)
+    system, z, q = restricted(ref, x_hat)
     true = relative_errors(q_ref, q).max()
     est = truncation_estimate(system, z).estimate
-    # measured est/true = 1.05 (20), 1.10 (30), 1.24 (10), 1.67 (45); the reference's own
-    # truncation at x_hat = 90 is ~1e-12 (its estimate), far below these (>= 1.2e-11)
-    assert true <= est <= 3.0 * true, (true, est)
+    # the reference's own truncation at x_hat = 90 is ~1e-12 (its estimate), far below
+    # these errors (>= 1.2e-11). Measured est/true = 1.23 (10), 7.2 (20), 1.09 (30), 1.67
+    # (45) (main 2fe54dd, whose mesh ends elsewhere: 1.24, 1.05, 1.10, 1.67)
+    assert true <= est, (true, est)
+    # the error oscillates with where the domain ends in the pattern's period 2 alpha, with
+    # zeros: over the reference's nodes within one period below x_hat w it ranges 2.0e-8 -
+    # 8.0e-7 (10), 7.0e-11 - 8.1e-9 (20), 2.3e-12 - 6.2e-10 (30), 1.2e-11 - 4.2e-11 (45);
+    # a pointwise estimate cannot be within a fixed factor of it near a zero (x_hat = 20
+    # ends 0.04 from one: est/true 7.2), so its size is checked against that envelope:
+    # measured est/envelope 0.51, 0.06, 0.89, 0.46 (main: 0.50, 0.09, 0.99, 0.47)
+    w = half_width(ref.c, ref.params.beta, 1.0)
+    X = x_hat * w
+    ends = ref.x[(ref.x > X - 2.0 * ref.params.alpha) & (ref.x <= X)]
+    ends = ends[:: max(1, ends.size // 12)]  # at most ~12 ends (36 at x_hat = 10)
+    envelope = max(
+        relative_errors(q_ref, restricted(ref, xe / w * (1.0 + 1e-12))[2]).max() for xe in ends
+    )
+    assert true <= envelope and est <= 3.0 * envelope, (true, est, envelope)
 
 
 def test_solver_widens_the_domain_where_the_default_truncation_is_too_large(wide_long_wave):
