@@ -24,6 +24,7 @@ import concurrent.futures as cf
 import importlib
 import importlib.util
 import json
+import multiprocessing
 import os
 import statistics
 import sys
@@ -48,6 +49,9 @@ def _load_tree(root: str):
     else:  # top-level packages
         sys.path.insert(0, str(root))
         _NUMERICS = importlib.import_module("numerics")
+    # warm up (imports, numba's cache load, first calls) so that the first case is not timed
+    # with them
+    _NUMERICS.solve(_NUMERICS.Params(5.0, 0.1, 0.0), tol=1e-6)
 
 
 def _solve(case, tol):
@@ -117,8 +121,11 @@ def main(argv=None):
             if line.strip():
                 r = json.loads(line)
                 done[(r["set"], r["name"])] = r
+    # spawned, not forked: a forked worker inherits this process's modules, and _cases has
+    # imported softlube (this checkout) here, so both sides would run the same tree
+    spawn = multiprocessing.get_context("spawn")
     pools = {
-        side: cf.ProcessPoolExecutor(1, initializer=_load_tree, initargs=(root,))
+        side: cf.ProcessPoolExecutor(1, mp_context=spawn, initializer=_load_tree, initargs=(root,))
         for side, root in (("before", a.before), ("after", a.after))
     }
     try:
@@ -147,6 +154,9 @@ def main(argv=None):
         for pool in pools.values():
             pool.shutdown()
     rows = list(done.values())
+    same = [r["name"] for r in rows if r["before"].get("file") == r["after"].get("file")]
+    if same:
+        print(f"WARNING: both sides imported the same package in {len(same)} cases: {same[:3]}")
     both = [r for r in rows if r["before"]["ok"] and r["after"]["ok"]]
     print(
         f"{len(rows)} cases; both converged: {len(both)}; "
