@@ -68,7 +68,10 @@ class SolverSettings:
     arc_remesh_every: int = 3
     """Remesh on the branch after every k-th accepted arclength step."""
     arc_corrector_tol: float = 1e-7
-    """Scaled-step tolerance of the arclength corrector (the target is re-solved)."""
+    """Scaled-step tolerance of the arclength corrector (the target is re-solved): the step
+    after one of 1e-7 is ~1e-11 (measured: 1.5e-7 -> 9e-12, 6e-7 -> 1.7e-10); 1e-9 cost 8-10%
+    more iterations on the folded branches (lam = 1e-3, alpha = 0.1, beta = 1: 8958 against
+    8521)."""
     arc_corrector_iter: int = 15
     """Iterations of one arclength corrector."""
     arc_escape: float = 0.05
