@@ -25,19 +25,20 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._rational import cumulative, integral_R
+from ._rational import cumulative, integral_R, numer_denom
 
 Lam = sp.Symbol("Lambda", real=True)
 
 
 def _truncate(expr: sp.Expr, eps: sp.Symbol | None, order: int | None) -> sp.Expr:
-    expr = sp.cancel(sp.together(expr))
+    """expr as one cancelled fraction, its numerator's eps-terms above eps^order dropped."""
+    num, den = numer_denom(expr)
     if eps is None:
-        return expr
-    num, den = sp.fraction(expr)
-    poly = sp.Poly(sp.expand(num), eps)
+        return num / den
+    poly = sp.Poly(num, eps)
     kept = sum(cf * eps**j for (j,), cf in poly.terms() if j <= order)
-    return sp.cancel(kept / den)
+    num, den = numer_denom(kept / den)
+    return num / den
 
 
 def _trunc_poly(expr: sp.Expr, eps, order) -> sp.Expr:

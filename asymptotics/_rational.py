@@ -28,10 +28,25 @@ def wallis(n: int) -> sp.Expr:
     return sp.sqrt(sp.pi) * sp.gamma(sp.Rational(2 * n - 1, 2)) / sp.gamma(n)
 
 
+def numer_denom(R: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """R as a cancelled fraction (numerator, denominator), both expanded polynomials.
+
+    A rational function of its symbols with rational coefficients goes through SymPy's
+    sparse rational-function field (a gcd of polynomials; ``cancel(together(R))`` on the
+    expression tree gives the same fraction 10-50x slower on the hierarchy's integrands).
+    Anything else (pi, a square root, exp(-k) among the coefficients) takes the general route.
+    """
+    try:
+        field = sp.field(sorted(R.free_symbols, key=str), sp.QQ)[0]
+        f = field.from_expr(R)
+    except ValueError:
+        return sp.fraction(sp.cancel(sp.together(R)))
+    return f.numer.as_expr(), f.denom.as_expr()
+
+
 def _split(R: sp.Expr, x: sp.Symbol = X) -> tuple[sp.Poly, int]:
     """Write R = N(x) / (1 + x^2)^m; return (Poly N, m)."""
-    R = sp.cancel(sp.together(R))
-    num, den = sp.fraction(R)
+    num, den = numer_denom(R)
     dpoly = sp.Poly(den, x)
     deg = dpoly.degree()
     if deg % 2:
@@ -77,17 +92,23 @@ def cumulative(R: sp.Expr, x: sp.Symbol = X) -> sp.Expr:
     return g
 
 
-def _residue(expr: sp.Expr, x: sp.Symbol, x0, order: int) -> sp.Expr:
-    """Residue at a pole of the given order of expr (already multiplied by (x - x0)^order)."""
-    d = sp.diff(expr, x, order - 1) if order > 1 else expr
-    return sp.simplify(d.subs(x, x0) / sp.factorial(order - 1))
-
-
 def fourier_exp(R: sp.Expr, k: sp.Symbol, x: sp.Symbol = X) -> sp.Expr:
-    """int exp(i k x) R(x) dx for k > 0, R = N/(1 + x^2)^m with deg N < 2m."""
+    """int exp(i k x) R(x) dx for k > 0, R = N/(1 + x^2)^m with deg N < 2m.
+
+    Closing in the upper half plane: 2 pi i times the residue at x = i of exp(ikx) g(x) /
+    (x - i)^m, g = N/(x + i)^m, which by Leibniz is
+    exp(-k)/(m-1)! sum_j C(m-1, j) (ik)^j g^(m-1-j)(i): exp(-k) times a polynomial in k
+    with Gaussian-rational coefficients (no simplification needed).
+    """
     N, m = _split(R, x)
-    F = sp.exp(sp.I * k * x) * N.as_expr() / (x + sp.I) ** m
-    return sp.expand(2 * sp.pi * sp.I * _residue(F, x, sp.I, m))
+    g = [N.as_expr() / (x + sp.I) ** m]
+    for _ in range(m - 1):
+        g.append(sp.diff(g[-1], x))
+    res = sum(
+        sp.binomial(m - 1, j) * (sp.I * k) ** j * sp.expand(g[m - 1 - j].subs(x, sp.I))
+        for j in range(m)
+    )
+    return sp.expand(2 * sp.pi * sp.I * sp.exp(-k) * res / sp.factorial(m - 1))
 
 
 def fourier_cos(R: sp.Expr, k: sp.Symbol, x: sp.Symbol = X) -> sp.Expr:
@@ -98,4 +119,6 @@ def fourier_cos(R: sp.Expr, k: sp.Symbol, x: sp.Symbol = X) -> sp.Expr:
         return sp.Integer(0)
     val = fourier_exp(even.as_expr() / (x**2 + 1) ** m, k, x)
     # the even part makes the transform real: int exp(ikx) R_even = int cos(kx) R_even
-    return sp.simplify(sp.expand(val))
+    if val.has(sp.I):
+        raise ValueError(f"fourier_cos: transform of the even part is not real: {val}")
+    return val

@@ -50,16 +50,23 @@ def _series() -> dict:
     def Igg(n):
         return (wallis(n) + fourier_cos(_a**-n, k).subs(k, 2 * k)) / 2
 
-    I1 = wallis(1) - _eps * Ig(2) + _eps**2 * Igg(3)
-    N = wallis(2) - 2 * _eps * Ig(3) + 3 * _eps**2 * Igg(4)
-    Dn = wallis(3) - 3 * _eps * Ig(4) + 6 * _eps**2 * Igg(5)
-    Dser = sp.series(4 * I1 - 3 * N**2 / Dn, _eps, 0, 3).removeO()
-    Sser = sp.series(N / Dn, _eps, 0, 3).removeO()
+    # int H^-1, int H^-2, int H^-3 through eps^2; the Taylor coefficients in eps are taken
+    # with their coefficients as placeholder symbols (series of the full expressions: ~4 s)
+    i, n, d = sp.symbols("i0:3"), sp.symbols("n0:3"), sp.symbols("d0:3")
+    values = dict(zip(i, (wallis(1), -Ig(2), Igg(3)), strict=True))
+    values |= dict(zip(n, (wallis(2), -2 * Ig(3), 3 * Igg(4)), strict=True))
+    values |= dict(zip(d, (wallis(3), -3 * Ig(4), 6 * Igg(5)), strict=True))
+    I1, N, Dn = (s[0] + _eps * s[1] + _eps**2 * s[2] for s in (i, n, d))
+
+    def taylor(f, j):
+        return (sp.diff(f, _eps, j).subs(_eps, 0) / sp.factorial(j)).subs(values)
+
+    drag, hstar = 4 * I1 - 3 * N**2 / Dn, N / Dn
     return {
-        "D1": sp.factor(sp.simplify(Dser.coeff(_eps, 1))),
-        "D2": sp.simplify(Dser.coeff(_eps, 2)),
-        "S1": sp.factor(sp.simplify(Sser.coeff(_eps, 1))),
-        "S2": sp.simplify(Sser.coeff(_eps, 2)),
+        "D1": sp.factor(sp.simplify(taylor(drag, 1))),
+        "D2": sp.simplify(taylor(drag, 2)),
+        "S1": sp.factor(sp.simplify(taylor(hstar, 1))),
+        "S2": sp.simplify(taylor(hstar, 2)),
     }
 
 
@@ -183,14 +190,13 @@ def _numeric_integrands():
     f = 6 * (H**-2 - S * H**-3)
     A = 6 * (3 * S * H**-4 - 2 * H**-3)
     P0 = -2 * X / _a**2 + e * p1 + e**2 * p2
-    fs = sp.series(f, e, 0, 3).removeO()
-    ls = sp.series(-X * A * P0, e, 0, 3).removeO()
     # local part of the paper's form (force on the cylinder): 1/H - H P'/2 = 1/H - 3 (H - H*)/H^2
-    ps = sp.series(1 / H - 3 * (H - S) / H**2, e, 0, 3).removeO()
+    paper = 1 / H - 3 * (H - S) / H**2
     args = (X, g, S1, S2, p1, p2)
+    # Taylor coefficients in e at e = 0 (plain derivatives: series + simplify took ~3 s)
     return tuple(
-        sp.lambdify(args, sp.simplify(ex.coeff(e, i)), "numpy")
-        for ex, i in ((fs, 1), (fs, 2), (ls, 1), (ls, 2), (ps, 2))
+        sp.lambdify(args, sp.diff(ex, e, i).subs(e, 0) / sp.factorial(i), "numpy")
+        for ex, i in ((f, 1), (f, 2), (-X * A * P0, 1), (-X * A * P0, 2), (paper, 2))
     )
 
 

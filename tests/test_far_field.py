@@ -72,6 +72,12 @@ def _mean_pressure():
     return p.subs(sol), h.subs(sol)
 
 
+def _through_u(expr, order):
+    """expr's terms through u^order (expr polynomial in u)."""
+    poly = sp.Poly(sp.expand(expr), _U)
+    return sum(cf * _U**k for (k,), cf in poly.terms() if k <= order)
+
+
 @functools.cache
 def _mean_integrand(kind):
     """SymPy: the pattern-averaged drag integrand through u^9, with p the averaged series."""
@@ -88,14 +94,17 @@ def _mean_integrand(kind):
         lead = Fh.coeff(_U, 6)  # -2 lam
         return sp.expand(-2 * p / _U + (_B / 2) * (lead * _B / 2) * _U**6 / 2)
     # 1/h^m = u^(2m) (1 + e)^-m, e = u^2 (p - c + (beta/2) cos t) = O(u^2): binomial
-    # series through u^9, then the period mean of cos^j t
+    # series through u^9 (each power of e truncated as it is formed: expanding e^4 whole
+    # took ~10 s), then the period mean of cos^j t
     cs = sp.Symbol("cs")
-    e = sp.expand(_U**2 * (p - _C + _B / 2 * cs))
+    e = _through_u(_U**2 * (p - _C + _B / 2 * cs), 9)
 
     def inv(m):
-        ser = sum(sp.binomial(-m, j) * e**j for j in range(5))
-        poly = sp.Poly(sp.expand(_U ** (2 * m) * ser), _U)
-        return sum(cf * _U**k for (k,), cf in poly.terms() if k <= 9)
+        ser, e_j = 0, 1
+        for j in range(5):
+            ser += sp.binomial(-m, j) * e_j
+            e_j = _through_u(e_j * e, 9 - 2 * m)
+        return _through_u(_U ** (2 * m) * ser, 9)
 
     form = {
         "wall drag": _LAM * (sp.Rational(2, 3) * inv(1) - _H / 2 * inv(2)),
