@@ -11,7 +11,7 @@ import math
 
 import pytest
 import sympy as sp
-from scipy.integrate import solve_ivp
+from scipy.integrate import ode
 
 from softlube import numerics as n
 from softlube.numerics.far_field import (
@@ -161,8 +161,14 @@ def _integrate_tail(params, c, H, x_far, x_near):
         ]
 
     p0 = pressure_tail(x_far, c, H, params)[0]
-    sol = solve_ivp(rhs, (x_far, x_near), [p0, 0, 0, 0, 0], method="DOP853", rtol=1e-13, atol=1e-22)
-    return sol.y[:, -1]
+    # Hairer's Fortran DOP853 (scipy.integrate.ode): the method of solve_ivp's "DOP853",
+    # ~4x less CPU here (Python calls only for the right-hand side; lam = 1e4 case: 3.6 s ->
+    # 0.9 s per tail, the two answers agree to 1e-13 relative)
+    solver = ode(rhs).set_integrator("dop853", rtol=1e-13, atol=1e-22, nsteps=10**7)
+    solver.set_initial_value([p0, 0, 0, 0, 0], x_far)
+    y = solver.integrate(x_near)
+    assert solver.successful(), f"DOP853 failed from {x_far} to {x_near}"
+    return y
 
 
 @pytest.mark.parametrize(
@@ -218,9 +224,9 @@ def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
             lam / X,
         ),
     }
-    for name, (series, ode, sc) in checks.items():
-        err = abs(series - ode) / sc
-        assert err < 1e-7, f"{name} tail: series {series:.15e} vs ODE {ode:.15e} ({err:.2e})"
+    for name, (series, by_ode, sc) in checks.items():
+        err = abs(series - by_ode) / sc
+        assert err < 1e-7, f"{name} tail: series {series:.15e} vs ODE {by_ode:.15e} ({err:.2e})"
 
 
 def test_truncation_error_below_estimate():

@@ -380,6 +380,11 @@ def clean_env(pythonpath: str | None) -> dict:
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     if pythonpath is not None:
         env["PYTHONPATH"] = pythonpath
+        # A copy installed elsewhere has no numba cache: its first solve would compile the
+        # kernels afresh (~8.5 s, measured 16.9 s -> ~8 s for the wheel smoke). What is
+        # tested here is where the files come from; the loops run as plain Python (the same
+        # source, same answer) and their compiled path is what every other solve tests.
+        env["NUMBA_DISABLE_JIT"] = "1"
     return env
 
 
