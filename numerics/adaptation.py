@@ -103,7 +103,8 @@ def adapted_nodes(
     d_pat = pattern_spacing(params, n_pattern)
     if np.isfinite(d_pat):
         # where the pattern is a weak perturbation of the film (|beta|/2 < WEAK h) half the
-        # floor suffices: the error indicator still sees it, and Richardson checks the result
+        # floor suffices along the path (the error indicator still sees it); the final
+        # meshes set weak_pattern = 0 so that Richardson's x[::2] resolves the pattern
         h = system.model.film(P, system.model.surface(y, params), z[-1])
         d_pat = np.where(0.5 * abs(params.beta) < settings.weak_pattern * h, 2.0 * d_pat, d_pat)
     d = np.minimum(np.minimum(d_err, _far_spacing(y)), d_pat)

@@ -97,7 +97,8 @@ class SolverSettings:
     n_pattern: int = 12
     """Nodes per pattern period everywhere the pattern matters (never aliased)."""
     weak_pattern: float = 0.01
-    """Where |beta|/2 < 0.01 h the pattern is a weak perturbation: half the floor."""
+    """Along the path, where |beta|/2 < 0.01 h the pattern is a weak perturbation: half the
+    floor (the final meshes keep the whole floor, see full_solver)."""
     far_spacing: float = 0.15
     """Largest spacing relative to max(|x|, 1)."""
     spacing_growth: float = 0.3

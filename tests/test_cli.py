@@ -15,6 +15,7 @@ from softlube.verification import cli
 
 
 def run(*args):
+    """softlube in a fresh interpreter (`python -m softlube ARGS`): what the process does."""
     return subprocess.run(
         [sys.executable, "-m", "softlube", *args],
         capture_output=True,
@@ -24,8 +25,22 @@ def run(*args):
     )
 
 
-def test_solve_json_fields():
-    r = run(
+def run_main(capsys, *args):
+    """The same command through cli.main in this process (what `python -m softlube` calls;
+    a subprocess costs ~2-3 s of imports and numba's cache load): exit code, stdout, stderr.
+    The process-level behaviour (exit status, pipes, the entry point) has its own tests."""
+    capsys.readouterr()
+    try:
+        code = cli.main(list(args))
+    except SystemExit as exc:  # argparse's --version, --help and usage errors
+        code = exc.code
+    out, err = capsys.readouterr()
+    return subprocess.CompletedProcess(args, code, out, err)
+
+
+def test_solve_json_fields(capsys):
+    r = run_main(
+        capsys,
         "solve",
         "--lam",
         "2",
@@ -68,16 +83,16 @@ def test_solve_json_fields():
     assert d["mu"] == pytest.approx(s.mu, rel=1e-12)
 
 
-def test_default_command_solves_the_profile_case():
-    r = run()
+def test_default_command_solves_the_profile_case(capsys):
+    r = run_main(capsys)
     assert r.returncode == 0, r.stderr
     rows = dict(line.split(None, 1) for line in r.stdout.strip().splitlines())
     assert float(rows["lam"]) == 0.5 and float(rows["alpha"]) == 0.1 and float(rows["beta"]) == 1.0
     assert float(rows["mu"]) > 0
 
 
-def test_dry_json():
-    r = run("dry", "--alpha", "0.1", "--beta", "4", "--json")
+def test_dry_json(capsys):
+    r = run_main(capsys, "dry", "--alpha", "0.1", "--beta", "4", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     for key in ("c", "n_patches", "mean_patch_width", "total_contact_width", "patches"):
@@ -114,7 +129,8 @@ def test_bad_input_exit_2_one_line(args, name, capsys):
 
 
 def test_bad_input_exit_2_from_the_process():
-    for args, name in ((["solve", "--lam", "-1"], "lam"), (["solve", "--lam", "fast"], "--lam")):
+    # one case (the others run in-process above, through the same main)
+    for args, name in ((["solve", "--lam", "-1"], "lam"),):
         r = run(*args, "--json")
         assert r.returncode == 2
         err = r.stderr.strip().splitlines()
@@ -184,10 +200,12 @@ def test_pipe_into_head_is_quiet(args):
     assert len(r.stdout.splitlines()) == 1 and r.stdout.strip()
 
 
-def test_version():
+def test_version(capsys):
+    # in-process; `python -m softlube --version` and the console script in a fresh
+    # interpreter are tests/test_packaging.py's
     import softlube
 
-    r = run("--version")
+    r = run_main(capsys, "--version")
     assert r.returncode == 0 and r.stderr == ""
     assert r.stdout == f"softlube {softlube.__version__}\n"
     assert re.fullmatch(r"\d+\.\d+\.\d+", softlube.__version__)
@@ -242,9 +260,9 @@ def _log_lines(err):
     ]
 
 
-def test_verbose_logs_on_stderr_and_leaves_stdout_alone():
+def test_verbose_logs_on_stderr_and_leaves_stdout_alone(capsys):
     args = ("--lam", "2", "--tol", "1e-6", "--json")
-    quiet, loud = run(*args), run(*args, "-v")
+    quiet, loud = run_main(capsys, *args), run_main(capsys, *args, "-v")
     assert quiet.returncode == loud.returncode == 0, loud.stderr
     assert quiet.stderr == ""  # silent by default
     lines = _log_lines(loud.stderr)
@@ -330,10 +348,11 @@ def test_profile_round_trip_is_lossless(ext, tmp_path, monkeypatch, capsys):
 
 
 @pytest.mark.parametrize("ext", [".csv", ".npz"])
-def test_profile_from_the_command_line(ext, tmp_path):
+def test_profile_from_the_command_line(ext, tmp_path, capsys):
     lam, alpha, beta, phase = 2.0, 0.3, 0.5, 0.2
     path = tmp_path / f"profile{ext}"
-    r = run(
+    r = run_main(
+        capsys,
         "solve",
         "--lam",
         "2",
@@ -509,8 +528,18 @@ def test_failure_json_is_strict_when_the_residual_is_nan(monkeypatch, capsys):
 def test_model_cavitation_and_p_cav(capsys):
     # the smooth cavitating cylinder at large lam (the Swift-Stieber regime): the film is
     # ruptured from the exit point to the right far field, so the zone's end is null in JSON
-    r = run(
-        "solve", "--model", "cavitation", "--lam", "100", "--beta", "0", "--tol", "1e-6", "--json"
+    r = run_main(
+        capsys,
+        "solve",
+        "--model",
+        "cavitation",
+        "--lam",
+        "100",
+        "--beta",
+        "0",
+        "--tol",
+        "1e-6",
+        "--json",
     )
     assert r.returncode == 0, r.stderr
     d = _strict_json(r.stdout)

@@ -68,6 +68,9 @@ def test_phase_shift_symmetry_on_a_different_path(params):
 @settings(max_examples=budget(5))
 @given(fast_box())
 @example(n.Params(0.049999999999999996, 0.1, -0.05, 2.996056226339143e-06))  # found: 1.008x
+# found: 3.005x, when the final meshes halved the pattern floor where it is weak (Richardson's
+# coarse mesh then had 3 intervals per period); 0.78x since they keep the whole floor
+@example(n.Params(4861.938215239707, 0.1, 0.05, 2.996056226339143e-06))
 def test_error_estimate_bounds_the_error_of_a_loose_solve(params):
     """Against a solve at tol 1e-9 (its own estimate is in the bound, so this reads both
     estimates): the error at tol 1e-5 is within the band."""

@@ -84,6 +84,9 @@ def test_flux_defect_shrinks_with_tol():
     assert fine < coarse / 30, f"defect {coarse:.2e} at tol 1e-5 vs {fine:.2e} at tol 1e-9"
 
 
+# slow tier: two solve_bvp solves at tol 1e-8 (~12 s CPU); the fast tier reads the estimate
+# against the independent reference instead (tests/test_independent_reference.py, same band)
+@pytest.mark.slow
 def test_error_estimate_bounds_true_error():
     """The reported estimate against the error from a much tighter solve_bvp solution
     (tol 1e-8; it shares the closure and domain with Newton, which at tol 1e-5, 1e-6 is
