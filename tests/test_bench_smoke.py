@@ -5,11 +5,13 @@ JSON contract names, a converged newton row has a finite error against the bvp r
 that is below its tol, and the files are written.
 """
 
+import csv
 import json
 import math
 
 import pytest
 
+from softlube.numerics import Params
 from softlube.verification import work_precision
 from softlube.verification.bench import run_bench
 from softlube.verification.cli import main
@@ -56,3 +58,28 @@ def test_equal_accuracy_ratio_interpolates_in_log_log():
 def test_bench_rejects_unknown_suite(tmp_path):
     with pytest.raises(ValueError, match="suite"):
         run_bench(str(tmp_path), ("speed",))
+
+
+def test_interrupted_work_precision_keeps_its_finished_scenes(tmp_path, monkeypatch):
+    """The CSV is rewritten after each scene: a run stopped in its second scene leaves the
+    first scene's rows on disk (the solves are stubbed: this checks the writing only)."""
+    from softlube.verification import bench
+
+    scenes = {"first": Params(100.0, 0.1, 0.0), "second": Params(5.0, 0.1, 0.0)}
+
+    def fake_scene(name, params, tols, solvers, refs, time_budget):
+        if name == "second":
+            raise KeyboardInterrupt
+        return [{"scene": name, "solver": "newton", "tol": 1e-3, "converged": True}]
+
+    monkeypatch.setattr(work_precision, "QUICK_PANEL", scenes)
+    stub = {"solution": None, "wall_s": 0.0, "failure": "stub", "tol": 1e-11}
+    monkeypatch.setattr(work_precision, "references", lambda p: {"newton": stub, "bvp": stub})
+    monkeypatch.setattr(work_precision, "run_scene", fake_scene)
+    with pytest.raises(KeyboardInterrupt):
+        bench.run_bench(str(tmp_path), ("work-precision",), quick=True)
+    rows = list(csv.DictReader(open(tmp_path / "work_precision.csv")))
+    assert [(r["scene"], r["solver"], r["converged"]) for r in rows] == [
+        ("first", "newton", "True")
+    ]
+    assert not (tmp_path / "work_precision.json").exists()

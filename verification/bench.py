@@ -10,6 +10,10 @@ writes, under ``out_dir``:
 * ``scaling.json``;
 * ``stability_map.json``, ``stability_map.csv`` and ``stability_map.png``.
 
+The CSVs are rewritten after every finished scene (grid point), so an interrupted run
+keeps what it finished; the JSON, the ratios and the charts are written at the end (the
+ratios are only meaningful within one run).
+
 ``quick`` runs a two-scene work-precision at tol 1e-3 and 1e-5 (under a minute on an idle
 2-core machine); ``smoke`` one scene, one tol, three solvers (seconds; the tests run it so that
 the benchmark code cannot rot). PNGs need matplotlib (the ``plots`` extra); without it the
@@ -116,11 +120,15 @@ def _work_precision(out_dir, quick, smoke, log):
             work_precision.TOLS,
             tuple(work_precision.SOLVERS),
         )
-    res = work_precision.run(
-        panel, tols, solvers, progress=lambda s: log(f"work-precision: {s} done")
-    )
+    csv_path = os.path.join(out_dir, "work_precision.csv")
+
+    def scene_done(scene, rows):  # the CSV holds every finished scene (an interrupt keeps them)
+        _write_csv(csv_path, rows, _WP_KEYS)
+        log(f"work-precision: {scene} done")
+
+    res = work_precision.run(panel, tols, solvers, progress=scene_done)
     _write_json(os.path.join(out_dir, "work_precision.json"), res)
-    _write_csv(os.path.join(out_dir, "work_precision.csv"), res["rows"], _WP_KEYS)
+    _write_csv(csv_path, res["rows"], _WP_KEYS)
     charts = []
     plt = _pyplot()
     if plt is not None:
@@ -144,12 +152,16 @@ def _stability(out_dir, quick, smoke, log):
         if quick
         else stability_map.GRID
     )
-    rows = stability_map.run(
-        grid, progress=lambda p: log(f"stability: lam={p.lam:g} alpha={p.alpha:g} beta={p.beta:g}")
-    )
+    csv_path = os.path.join(out_dir, "stability_map.csv")
+
+    def point_done(p, rows):  # the CSV holds every finished grid point
+        _write_csv(csv_path, rows, _SM_KEYS)
+        log(f"stability: lam={p.lam:g} alpha={p.alpha:g} beta={p.beta:g}")
+
+    rows = stability_map.run(grid, progress=point_done)
     res = {"rows": rows, "summary": stability_map.summary(rows), "grid": grid}
     _write_json(os.path.join(out_dir, "stability_map.json"), res)
-    _write_csv(os.path.join(out_dir, "stability_map.csv"), rows, _SM_KEYS)
+    _write_csv(csv_path, rows, _SM_KEYS)
     plt = _pyplot()
     res["charts"] = []
     if plt is not None:

@@ -82,7 +82,8 @@ def run(
 ) -> list[dict]:
     """Rows {lam, alpha, beta, method, converged, iterations, wall_s, error, failure_class,
     failure}. ``wall_budget``: shooting is not attempted at smaller lam (same alpha, beta)
-    once a shooting solve took longer than this (row failure_class "skipped")."""
+    once a shooting solve took longer than this (row failure_class "skipped").
+    ``progress(params, rows)`` is called after each grid point with every row so far."""
     grid = GRID if grid is None else grid
     rows = []
     for alpha in grid["alpha"]:
@@ -140,7 +141,7 @@ def run(
                                 f"{other.error_estimate:.1e}"
                             )
                 if progress:
-                    progress(params)
+                    progress(params, rows)
     return rows
 
 

@@ -230,7 +230,10 @@ def _interp(curve, e):
 def run(
     panel=None, tols=TOLS, solvers=tuple(SOLVERS), *, time_budget: float = 60.0, progress=None
 ) -> dict:
-    """The whole work-precision benchmark: {"rows": [...], "ratios": [...], "references": {...}}."""
+    """The whole work-precision benchmark: {"rows": [...], "ratios": [...], "references": {...}}.
+
+    ``progress(name, rows)`` is called after each scene with every row so far (so a caller
+    can write them: an interrupted run keeps its finished scenes)."""
     panel = PANEL if panel is None else panel
     rows, refs_out = [], {}
     for name, params in panel.items():
@@ -251,7 +254,7 @@ def run(
             refs_out[name]["newton_vs_bvp"] = max_relative_error(*ok)
         rows += run_scene(name, params, tols, solvers, refs=refs, time_budget=time_budget)
         if progress:
-            progress(name)
+            progress(name, rows)
     return {"rows": rows, "ratios": equal_accuracy_ratios(rows), "references": refs_out}
 
 
