@@ -105,7 +105,8 @@ class SolverSettings:
     meshes with the full floor. lam = 1e-3, alpha = 0.1, beta = 1: ~4100 -> ~2950 nodes
     per path mesh, c and mu within 2e-10 of the path with the full floor (estimate 7.5e-10)."""
     weak_pattern: float = 0.01
-    """Where |beta|/2 < 0.01 h the pattern is a weak perturbation: half the floor."""
+    """Along the path, where |beta|/2 < 0.01 h the pattern is a weak perturbation: half the
+    floor (the final meshes keep the whole floor, see full_solver)."""
     far_spacing: float = 0.15
     """Largest spacing relative to max(|x|, 1)."""
     spacing_growth: float = 0.3

@@ -11,7 +11,7 @@ import math
 
 import pytest
 import sympy as sp
-from scipy.integrate import solve_ivp
+from scipy.integrate import ode
 
 from softlube import numerics as n
 from softlube.numerics.far_field import (
@@ -72,6 +72,12 @@ def _mean_pressure():
     return p.subs(sol), h.subs(sol)
 
 
+def _through_u(expr, order):
+    """expr's terms through u^order (expr polynomial in u)."""
+    poly = sp.Poly(sp.expand(expr), _U)
+    return sum(cf * _U**k for (k,), cf in poly.terms() if k <= order)
+
+
 @functools.cache
 def _mean_integrand(kind):
     """SymPy: the pattern-averaged drag integrand through u^9, with p the averaged series."""
@@ -88,14 +94,17 @@ def _mean_integrand(kind):
         lead = Fh.coeff(_U, 6)  # -2 lam
         return sp.expand(-2 * p / _U + (_B / 2) * (lead * _B / 2) * _U**6 / 2)
     # 1/h^m = u^(2m) (1 + e)^-m, e = u^2 (p - c + (beta/2) cos t) = O(u^2): binomial
-    # series through u^9, then the period mean of cos^j t
+    # series through u^9 (each power of e truncated as it is formed: expanding e^4 whole
+    # took ~10 s), then the period mean of cos^j t
     cs = sp.Symbol("cs")
-    e = sp.expand(_U**2 * (p - _C + _B / 2 * cs))
+    e = _through_u(_U**2 * (p - _C + _B / 2 * cs), 9)
 
     def inv(m):
-        ser = sum(sp.binomial(-m, j) * e**j for j in range(5))
-        poly = sp.Poly(sp.expand(_U ** (2 * m) * ser), _U)
-        return sum(cf * _U**k for (k,), cf in poly.terms() if k <= 9)
+        ser, e_j = 0, 1
+        for j in range(5):
+            ser += sp.binomial(-m, j) * e_j
+            e_j = _through_u(e_j * e, 9 - 2 * m)
+        return _through_u(_U ** (2 * m) * ser, 9)
 
     form = {
         "wall drag": _LAM * (sp.Rational(2, 3) * inv(1) - _H / 2 * inv(2)),
@@ -152,8 +161,14 @@ def _integrate_tail(params, c, H, x_far, x_near):
         ]
 
     p0 = pressure_tail(x_far, c, H, params)[0]
-    sol = solve_ivp(rhs, (x_far, x_near), [p0, 0, 0, 0, 0], method="DOP853", rtol=1e-13, atol=1e-22)
-    return sol.y[:, -1]
+    # Hairer's Fortran DOP853 (scipy.integrate.ode): the method of solve_ivp's "DOP853",
+    # ~4x less CPU here (Python calls only for the right-hand side; lam = 1e4 case: 3.6 s ->
+    # 0.9 s per tail, the two answers agree to 1e-13 relative)
+    solver = ode(rhs).set_integrator("dop853", rtol=1e-13, atol=1e-22, nsteps=10**7)
+    solver.set_initial_value([p0, 0, 0, 0, 0], x_far)
+    y = solver.integrate(x_near)
+    assert solver.successful(), f"DOP853 failed from {x_far} to {x_near}"
+    return y
 
 
 @pytest.mark.parametrize(
@@ -209,9 +224,9 @@ def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
             lam / X,
         ),
     }
-    for name, (series, ode, sc) in checks.items():
-        err = abs(series - ode) / sc
-        assert err < 1e-7, f"{name} tail: series {series:.15e} vs ODE {ode:.15e} ({err:.2e})"
+    for name, (series, by_ode, sc) in checks.items():
+        err = abs(series - by_ode) / sc
+        assert err < 1e-7, f"{name} tail: series {series:.15e} vs ODE {by_ode:.15e} ({err:.2e})"
 
 
 def test_truncation_error_below_estimate():
