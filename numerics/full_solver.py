@@ -203,13 +203,13 @@ def solve_newton(
             stage=first_error.stage,
         )
     ctx.iterations += spent
-    ctx.settings = st  # the target's meshes have the full pattern floor
     # 4. refinement to tol, at params exactly (the path ends at exp(log lam), not lam)
     system = System(system.mesh, params, model)
-    # the final meshes keep the whole pattern floor (no weak-pattern halving): the
-    # Richardson coarse mesh x[::2] must itself resolve the pattern (6 intervals per
-    # period; at 3 its error is pre-asymptotic and |Q_n - Q_n/2|/15 under-reads ~3x)
-    ctx.settings = replace(ctx.settings, weak_pattern=0.0)
+    # the final meshes keep the whole pattern floor (n_pattern, not the path's
+    # path_n_pattern, and no weak-pattern halving): the Richardson coarse mesh x[::2] must
+    # itself resolve the pattern (6 intervals per period; at 3 its error is pre-asymptotic
+    # and |Q_n - Q_n/2|/15 under-reads ~3x)
+    ctx.settings = replace(st, weak_pattern=0.0)
     kappa = _kappa(tol, st)
     step_tol = min(st.newton_step_tol, 1e-3 * tol)
     err = err_mesh = err_trunc = np.inf
