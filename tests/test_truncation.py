@@ -77,12 +77,18 @@ def test_truncation_estimate_tracks_the_measured_truncation_error(wide_long_wave
     # measured est/envelope 0.51, 0.06, 0.89, 0.46 (main: 0.50, 0.09, 0.99, 0.47)
     w = half_width(ref.c, ref.params.beta, 1.0)
     X = x_hat * w
-    ends = ref.x[(ref.x > X - 2.0 * ref.params.alpha) & (ref.x <= X)]
-    ends = ends[:: max(1, ends.size // 12)]  # at most ~12 ends (36 at x_hat = 10)
-    envelope = max(
-        relative_errors(q_ref, restricted(ref, xe / w * (1.0 + 1e-12))[2]).max() for xe in ends
-    )
+    ends = ref.x[(ref.x > X - 2.0 * ref.params.alpha) & (ref.x <= X)]  # 35, 15, 12, 12
+    at_ends = []
+    for xe in ends:
+        system_e, z_e, q_e = restricted(ref, xe / w * (1.0 + 1e-12))
+        at_ends.append((relative_errors(q_ref, q_e).max(), truncation_estimate(system_e, z_e)))
+    envelope = max(t for t, _ in at_ends)
     assert true <= envelope and est <= 3.0 * envelope, (true, est, envelope)
+    # at every end in the period the estimate is at most 1.2x low: measured max true/est
+    # 1.017, 0.944, 1.004, 1.048 (x_hat = 10, 20, 30, 45); with one comparison domain
+    # (widens=(1.5,)) 1.49, 1.24, 1.18, 1.06, which is why there are two
+    worst = max(t / e.estimate for t, e in at_ends)
+    assert worst <= 1.2, worst
 
 
 def test_solver_widens_the_domain_where_the_default_truncation_is_too_large(wide_long_wave):
