@@ -187,10 +187,28 @@ def adapted_nodes(
     return meshing.equidistribute_capped(yy, rho, params, settings)
 
 
-def interpolate(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.ndarray):
+def interpolate(
+    mesh: Mesh,
+    z: np.ndarray,
+    params: Params,
+    x_new: np.ndarray,
+    *,
+    regimes: bool = False,
+    p_cav: float = 0.0,
+):
     """z carried to the nodes x_new: p by its cubic Hermite interpolant (falling back to a
     log-linear film where that would thin the film), theta and m linearly through the
-    nodes and midpoints (clipped to <= 1), h* and c as they are. Returns (mesh, z)."""
+    nodes and midpoints (clipped to <= 1), h* and c as they are. Returns (mesh, z).
+
+    ``regimes=True`` (for a converged exact state): each new node and midpoint instead takes
+    the regime of the nearest old node or midpoint, full (theta = 1, p as above) or
+    cavitated (p = p_cav, theta = min(h*/h, 1): the Couette flux of the zone, F = 0), so the
+    carried state satisfies the complementarity and a cavity's mass balance. theta jumps at a
+    reformation point; interpolated linearly across it, a new node there got a theta on the
+    cavity indicator's ramp with p > p_cav (lam = 5, alpha = 0.1, beta = 1: theta = 0.994,
+    residual 0.2 on its reformation row, Newton steps of scaled size 4-20 that did not
+    converge in 40 iterations nor down the smoothing ladder; with the regimes carried the
+    same re-solve takes 8 iterations)."""
     lam = params.lam
     p, _, H, _, c = unpack(z)
     y, F, P, T = merged(mesh, z, lam)
@@ -214,4 +232,19 @@ def interpolate(mesh: Mesh, z: np.ndarray, params: Params, x_new: np.ndarray):
     th_new = np.minimum(np.interp(x_new, y, T), 1.0)
     m_new = np.minimum(np.interp(xm, y, T), 1.0)
     m_out = make_mesh(x_new, params)
+    if regimes:
+        # cavitated where 1 - theta dominates (p - p_cav)/P_s: at an exact state one of the
+        # two is zero
+        P_s = max(float(np.abs(p).max()), 1e-12)
+        cav = (1.0 - T) > np.maximum((P - p_cav) / P_s, 0.0)
+
+        def regime(xq):
+            j = np.clip(np.searchsorted(y, xq, side="right") - 1, 0, y.size - 2)
+            return cav[np.where(xq - y[j] <= y[j + 1] - xq, j, j + 1)]
+
+        on, om = regime(x_new), regime(xm)
+        p_new = np.where(on, p_cav, p_new)
+        th_new = np.where(on, np.minimum(H[0] / (p_new + m_out.g - c), 1.0), 1.0)
+        hm = 0.5 * (p_new[:-1] + p_new[1:]) + m_out.gm - c
+        m_new = np.where(om, np.minimum(H[0] / hm, 1.0), 1.0)
     return m_out, pack(p_new, th_new, np.full(x_new.size, H[0]), m_new, c)

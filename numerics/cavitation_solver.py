@@ -253,7 +253,7 @@ def _exact_on(path: _Path, m, z, params: Params, stage: str, step_tol: float):
 def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, step_tol: float):
     X = _half_width(unpack(z)[4], params.beta, path.x_hat)
     x_new = adapted_nodes(m, z, params, kappa, X, path.settings)
-    m2, z2 = interpolate(m, z, params, x_new)
+    m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav)
     return _exact_on(path, m2, z2, params, stage, step_tol)
 
 
@@ -392,7 +392,7 @@ def solve_cavitation(
     for _ in range(max_refinements):
         m, z = _remesh_exact(path, m, z, params, "cavitation mesh refinement", kappa, step_tol)
         q_f = _scalars(m, z, params, p_cav)
-        mc, zc = interpolate(m, z, params, m.x[::2])
+        mc, zc = interpolate(m, z, params, m.x[::2], regimes=True, p_cav=path.p_cav)
         mc, zc = _exact_on(path, mc, zc, params, "cavitation Richardson coarse mesh", step_tol)
         q_c = _scalars(mc, zc, params, p_cav)
         scale = np.array([max(abs(q_f[0]), abs(q_f[1])), abs(q_f[1]), abs(q_f[2])])
