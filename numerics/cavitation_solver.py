@@ -183,6 +183,24 @@ class _Path:
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
 
 
+#: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
+#: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
+#: (25 Newton iterations each, ~30 s in all, the trough's zone opening near lam = 95) and 1/32
+#: took 7 iterations
+DS_FIRST = {"beta": 0.5, "loglam": 1.0 / 32.0}
+
+
+def _growth(iterations: int) -> float:
+    """Step factor after an accepted continuation step that took this many Newton
+    iterations (its first solve, before the remesh): double after an easy step, keep after a
+    slow one, halve after one near the iteration limit (25). Doubling after every success
+    (the previous rule) at lam = 0.5, alpha = 0.1, beta = 1 failed 20 times (25 iterations
+    each, ~60% of the leg's 140 s) right after steps that had needed 20-25 iterations."""
+    if iterations <= 8:
+        return 2.0
+    return 1.0 if iterations <= 15 else 0.5
+
+
 def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
     """Natural continuation in 'beta' or 'loglam' with a secant predictor."""
     s_of = (lambda q: math.log(q.lam)) if which == "loglam" else (lambda q: q.beta)
@@ -191,7 +209,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         return replace(cur, lam=math.exp(s)) if which == "loglam" else replace(cur, beta=s)
 
     s, s_end = s_of(cur), (math.log(target) if which == "loglam" else target)
-    ds = math.copysign(min(abs(s_end - s), 0.5), s_end - s)
+    ds = math.copysign(min(abs(s_end - s), DS_FIRST[which]), s_end - s)
     prev = None
     stage = f"cavitation continuation in {'lam' if which == 'loglam' else 'beta'}"
     while s != s_end:
@@ -204,7 +222,9 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             if min_film(mnew, trial, pnew.lam) > 0.0:
                 guess = trial
         try:
+            it0 = path.iterations
             _, z1 = path.solve(mnew, guess, pnew, stage, step_tol=1e-7, max_iter=25)
+            used = path.iterations - it0
             m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
         except ConvergenceError as exc:
             ds *= 0.5
@@ -219,7 +239,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             continue
         prev = (interpolate(m, z, pnew, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
-        ds = math.copysign(min(2 * abs(ds), 0.5), s_end - s)
+        ds = math.copysign(min(_growth(used) * abs(ds), 0.5), s_end - s)
     return m, z, cur
 
 

@@ -208,3 +208,44 @@ def test_patterned_zones_conserve_mass(patterned):
 
     d = mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
     assert len(d) >= 2 and d[0] < 1e-9 and max(d) < 1e-4
+
+
+def test_a_carried_state_keeps_each_nodes_regime():
+    # an exact-looking state with an interior zone (a reformation, where theta jumps to 1)
+    # and an exit zone: p > 0 and theta = 1 outside the zones, p = 0 and theta = h*/h inside
+    from softlube.numerics import cavitation_newton as cn
+
+    P = n.Params(1.0, 0.1, 0.5)
+    x = np.linspace(-3.0, 3.0, 61)
+    m = make_mesh(x, P)
+    c, H = -0.5, 0.3
+
+    def state(xx, g):
+        cav = ((xx > 0.5) & (xx < 1.2)) | (xx > 2.0)
+        p = np.where(cav, 0.0, 0.1 * (1.0 - (xx / 3.0) ** 2))
+        return cav, p, np.where(cav, H / (p + g - c), 1.0)
+
+    cav_n, p, th = state(x, m.g)
+    # a midpoint is cavitated when both its nodes are (so the scheme's midpoint pressure,
+    # from the nodes' p and fluxes, is 0 there and > 0 on the rupture/reformation intervals)
+    cav_m = cav_n[:-1] & cav_n[1:]
+    thm = np.where(cav_m, state(m.xm, m.gm)[2], 1.0)
+    z = cd.pack(p, th, np.full(x.size, H), thm, c)
+    rng = np.random.default_rng(1)
+    x_new = np.unique(np.concatenate([x, m.xm, rng.uniform(-3.0, 3.0, 200)]))
+    m2, z2 = cn.interpolate(m, z, P, x_new, regimes=True)
+    p2, th2, _, mm2, c2 = cd.unpack(z2)
+    cav2 = th2 < 1.0
+    # the complementarity holds exactly, and a cavity carries its Couette flux theta h = h*
+    assert np.all(p2[cav2] == 0.0) and np.all(th2[~cav2] == 1.0)
+    assert np.abs(th2[cav2] * (p2[cav2] + m2.g[cav2] - c2) / H - 1.0).max() < 1e-14
+    assert np.all((mm2 == 1.0) | (mm2 < 1.0 - 0.3))  # midpoints: full or well inside a zone
+    # a new node at an old node or midpoint keeps its regime
+    for xs, cs_ in ((x, cav_n), (m.xm, cav_m)):
+        k = np.searchsorted(x_new, xs)
+        assert np.array_equal(cav2[k], cs_)
+    # linear interpolation of theta across the jump (regimes=False) leaves new nodes with
+    # 0.7 < theta < 1 and p > 0 next to the reformation point: what this avoids
+    _, zl = cn.interpolate(m, z, P, x_new)
+    pl, thl = cd.unpack(zl)[:2]
+    assert np.any((thl < 1.0) & (thl > 0.7) & (pl > 1e-3))
