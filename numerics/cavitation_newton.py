@@ -237,6 +237,10 @@ def interpolate(
         # two is zero
         P_s = max(float(np.abs(p).max()), 1e-12)
         cav = (1.0 - T) > np.maximum((P - p_cav) / P_s, 0.0)
+        # a node between two cavitated midpoints is cavitated: the plain rows' interior zone
+        # (flux left free, cavitation_discretisation) carries nodes with theta = 1 and
+        # p ~ 1e-5 P_s between midpoints at theta ~ 0.8 (lam = 5, alpha = 0.1, beta = 1)
+        cav[2:-2:2] |= cav[1:-3:2] & cav[3:-1:2]
 
         def regime(xq):
             j = np.clip(np.searchsorted(y, xq, side="right") - 1, 0, y.size - 2)

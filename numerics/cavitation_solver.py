@@ -144,6 +144,10 @@ class _Path:
         # from the solution until they no longer change: an active-set outer loop; from a
         # state carried to a new mesh the weights can be far off, so when that fails the
         # plain rows are solved first (as along the path) and the loop starts there
+        # each cavitated node and midpoint starts from its zone's Couette flux theta = h*/h
+        # (the plain rows leave an interior zone's flux free: a defect of up to 0.54 that the
+        # reformation rows would have to remove in one Newton solve)
+        z = interpolate(m, z, params, m.x, regimes=True, p_cav=self.p_cav)[1]
         try:
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
         except ConvergenceError:
@@ -190,15 +194,16 @@ class _Path:
 DS_FIRST = {"beta": 0.5, "loglam": 1.0 / 32.0}
 
 
-def _growth(iterations: int) -> float:
+def _growth(iterations: int, after_failure: bool) -> float:
     """Step factor after an accepted continuation step that took this many Newton
-    iterations (its first solve, before the remesh): double after an easy step, keep after a
-    slow one, halve after one near the iteration limit (25). Doubling after every success
-    (the previous rule) at lam = 0.5, alpha = 0.1, beta = 1 failed 20 times (25 iterations
-    each, ~60% of the leg's 140 s) right after steps that had needed 20-25 iterations."""
-    if iterations <= 8:
-        return 2.0
-    return 1.0 if iterations <= 15 else 0.5
+    iterations (its first solve, before the remesh; the limit is 25): double after an easy
+    step (<= 10) unless the step before it failed, keep after a slow one (<= 18), halve
+    otherwise. Doubling after every success (the previous rule) at lam = 0.5, alpha = 0.1,
+    beta = 1 failed 20 times (25 iterations each, ~60% of the leg's 140 s), each right after
+    a success that had followed a failure or needed 15-25 iterations."""
+    if iterations <= 10:
+        return 1.0 if after_failure else 2.0
+    return 1.0 if iterations <= 18 else 0.5
 
 
 def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
@@ -210,7 +215,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
 
     s, s_end = s_of(cur), (math.log(target) if which == "loglam" else target)
     ds = math.copysign(min(abs(s_end - s), DS_FIRST[which]), s_end - s)
-    prev = None
+    prev, failed = None, False
     stage = f"cavitation continuation in {'lam' if which == 'loglam' else 'beta'}"
     while s != s_end:
         s_new = s_end if abs(s_end - s) <= abs(ds) * (1 + 1e-12) else s + ds
@@ -227,6 +232,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             used = path.iterations - it0
             m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
         except ConvergenceError as exc:
+            failed = True
             ds *= 0.5
             if abs(ds) < 1e-6:
                 raise ConvergenceError(
@@ -237,9 +243,12 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                     stage=stage,
                 ) from None
             continue
+        # (a constant predictor instead, at lam = 5, alpha = 0.1, beta = 1: steps stuck at
+        # ~1% in lam, > 700 s for the leg against ~65 s)
         prev = (interpolate(m, z, pnew, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
-        ds = math.copysign(min(_growth(used) * abs(ds), 0.5), s_end - s)
+        ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
+        failed = False
     return m, z, cur
 
 
