@@ -196,14 +196,19 @@ DS_FIRST = {"beta": 0.5, "loglam": 1.0 / 32.0}
 
 def _growth(iterations: int, after_failure: bool) -> float:
     """Step factor after an accepted continuation step that took this many Newton
-    iterations (its first solve, before the remesh; the limit is 25): double after an easy
-    step (<= 10) unless the step before it failed, keep after a slow one (<= 18), halve
-    otherwise. Doubling after every success (the previous rule) at lam = 0.5, alpha = 0.1,
-    beta = 1 failed 20 times (25 iterations each, ~60% of the leg's 140 s), each right after
-    a success that had followed a failure or needed 15-25 iterations."""
-    if iterations <= 10:
-        return 1.0 if after_failure else 2.0
-    return 1.0 if iterations <= 18 else 0.5
+    iterations (its first solve, before the remesh; the limit is 25): keep the step when
+    the attempt before it failed or it took 16-20 iterations, halve it after a step near
+    the limit (> 20), double it otherwise. Measured (one run each, loads 3-6):
+
+    - doubling after every success (the previous rule): lam = 0.5, alpha = 0.1, beta = 1
+      failed 20 times (25 iterations each, ~60% of the leg's 140 s), each right after a
+      success that had followed a failure or needed 15-25 iterations;
+    - doubling only at <= 10 iterations: the smooth cylinder lam = 0.5 took 5x longer
+      (every step there takes 13-15 iterations at any step size, the rupture node moving);
+    - doubling at <= 20: lam = 5, beta = 1 failed 5 times against 2 (<= 10)."""
+    if after_failure or 15 < iterations <= 20:
+        return 1.0
+    return 0.5 if iterations > 20 else 2.0
 
 
 def _continue(path: _Path, m, z, cur: Params, which: str, target: float):

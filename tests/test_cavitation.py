@@ -177,16 +177,16 @@ def patterned():
     # the scene that stalled before the smoothed continuation ("continuation in lam stalled
     # at lam = 95.05") and whose interior zone carried a flux defect of 0.54 before the
     # cavity rows; solve() refuses an answer whose zones do not conserve mass
-    # tol 1e-4: at tol 1e-6 the refinement's re-solve on the finer mesh does not converge
-    # yet (numerics/NOTES.md, open); ~80 s at load 3
-    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-4, model="cavitation")
+    # tol 1e-6: the refinement's re-solves start from the carried regimes and the exact
+    # solve from each zone's Couette flux (numerics/NOTES.md); ~80 s at load 3
+    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-6, model="cavitation")
 
 
 @pytest.mark.slow
 def test_patterned_solve_has_several_zones_and_complementarity(patterned):
     s = patterned
     th, p = s.theta, s.p
-    assert s.error_estimate <= 0.5e-4 and s.load == pytest.approx(4 / 3, abs=1e-9)
+    assert s.error_estimate <= 0.5e-6 and s.load == pytest.approx(4 / 3, abs=1e-9)
     # the pattern's trough at the exit opens its own zone ahead of the exit cavity
     assert len(s.cavitated_zones) >= 2 and s.cavitated_zones[-1][1] == np.inf
     full = th > 1 - 1e-12
@@ -199,15 +199,15 @@ def test_patterned_solve_has_several_zones_and_complementarity(patterned):
 @pytest.mark.slow
 def test_patterned_zones_conserve_mass(patterned):
     # In a cavity p' = 0 and the flux is Couette, theta h = h*. Measured
-    # (`python benchmarks/cavitation_mass.py 5 0.1 1 --tol 1e-4`): the interior zone
-    # (0.745, 0.803) 1.4e-12 (the reformation rows pin F = 0 there; the plain rows left
-    # 0.54), the exit zone 1.7e-5, its worst node at x = 24 in the coarse far field (that
-    # zone is pinned by the right-end row through the plain cavity rows' F_i = F_{i+1}).
+    # (`python benchmarks/cavitation_mass.py 5 0.1 1 --tol 1e-6`): 4.4e-16 in the interior
+    # zone (0.746, 0.803) (the reformation rows pin F = 0 there; the plain rows left 0.54)
+    # and in the exit zone (the right-end row pins it; at tol 1e-4, from an unprojected
+    # start, its far field carried 1.7e-5 of Newton's step tolerance)
     s = patterned
     from softlube.numerics.cavitation_solver import mass_defects
 
     d = mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
-    assert len(d) >= 2 and d[0] < 1e-9 and max(d) < 1e-4
+    assert len(d) >= 2 and max(d) < 1e-9
 
 
 def test_a_carried_state_keeps_each_nodes_regime():
