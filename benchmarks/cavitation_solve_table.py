@@ -2,10 +2,11 @@
 
     python benchmarks/cavitation_solve_table.py [--tol 1e-6] [--timeout 900]
                                                 [--out results/cavitation_solve_table.tsv]
+                                                [--beta 0 1 4] [--lam 5 0.5]
 
 Every point of SOLVE_TABLE is solved with model="cavitation" (p_cav = 0) in its own
 subprocess with a wall-clock limit (a point that takes longer is reported as "timeout"),
-smooth cylinders (beta = 0) first. One tab-separated row per point, appended as it
+smooth cylinders (beta = 0) first (``--beta``/``--lam``: only the points with these values). One tab-separated row per point, appended as it
 finishes: lam, alpha, beta, c, h*, mu, error estimate, the cavitated zones, the largest
 zone mass defect max |theta h/h* - 1|, nodes, wall seconds, the error type if any.
 """
@@ -44,12 +45,18 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=1e-6)
     ap.add_argument("--timeout", type=float, default=900.0)
     ap.add_argument("--out", default="results/cavitation_solve_table.tsv")
+    ap.add_argument("--beta", type=float, nargs="+", help="only these beta")
+    ap.add_argument("--lam", type=float, nargs="+", help="only these lam")
     a = ap.parse_args(argv)
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     cols = "lam alpha beta c h_star mu estimate zones max_defect nodes wall_s error"
     with open(a.out, "w") as f:
         f.write("\t".join(cols.split()) + "\n")
-    points = sorted(SOLVE_TABLE, key=lambda p: (abs(p.beta) > 0, p.beta, -p.lam))
+    points = [
+        p
+        for p in sorted(SOLVE_TABLE, key=lambda p: (abs(p.beta) > 0, p.beta, -p.lam))
+        if (a.beta is None or p.beta in a.beta) and (a.lam is None or p.lam in a.lam)
+    ]
     for p in points:
         t0 = time.perf_counter()
         args = [str(v) for v in (p.lam, p.alpha, p.beta, p.phase, a.tol)]
