@@ -162,9 +162,11 @@ def adapted_nodes(
     kappa: float,
     X: float,
     settings: SolverSettings = DEFAULT_SETTINGS,
+    d_min: float = 0.0,
 ) -> np.ndarray:
     """Nodes on [-X, X] equidistributing kappa/|F''''|^(1/5), with the pattern floor and
-    the far-field grading of :mod:`numerics.mesh`."""
+    the far-field grading of :mod:`numerics.mesh`; no spacing below ``d_min`` (the
+    continuation path's meshes, see ``cavitation_solver.PATH_SPACING_FLOOR``)."""
     y, F, P, T = merged(mesh, z, params.lam)
     H, c = unpack(z)[2][0], z[-1]
     h = P + surface(y, params) - c
@@ -174,7 +176,7 @@ def adapted_nodes(
         d = np.minimum(
             kappa / np.maximum(d4, 1e-300) ** 0.2, settings.far_spacing * np.maximum(np.abs(y), 1.0)
         )
-    d = np.minimum(d, meshing.pattern_spacing(params, settings.n_pattern))
+    d = np.minimum(np.maximum(d, d_min), meshing.pattern_spacing(params, settings.n_pattern))
     d_far = meshing.pattern_spacing(params, settings.n_pattern)
     yy = np.unique(np.concatenate([y[(y > -X) & (y < X)], np.linspace(-X, X, 401)]))
     inside = (yy >= y[0]) & (yy <= y[-1])

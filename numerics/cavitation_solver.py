@@ -30,6 +30,7 @@ from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
 from .errors import ConvergenceError
 from .far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
 from .full_sommerfeld import surface_slope
+from .adaptation import pattern_spacing
 from .mesh import make_mesh
 from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
@@ -48,6 +49,12 @@ EPS_RESTART = EPS_PATH  # the ladder start when an exact solve from a carried st
 #: eps <= EPS_CAVITY_ROWS: 0, the exact level only
 EPS_CAVITY_ROWS = 0.0
 OUTER_MAX = 8  # active-set updates of the reformation rows' weights per solve
+#: the continuation path's meshes keep their spacing >= this fraction of the pattern floor
+#: 2 alpha/n_pattern (patterned scenes; the target's refinement has none). A reformation
+#: front (theta jumps there, so the smoothed rows do not smooth it) moves by about one node
+#: per Newton iteration; with the indicator's spacing at the front (~3e-5 at lam = 3.8,
+#: alpha = 0.1, beta = 1) a log-lam step of 1/64 moved it ~15 nodes and took 25 iterations
+PATH_SPACING_FLOOR = 1.0 / 8.0
 
 
 def reformation_weights(z, k_w: float = 1.0) -> np.ndarray:
@@ -180,8 +187,15 @@ class _Path:
 
     def remesh(self, m, z, params, stage, kappa=None, step_tol=1e-9):
         X = _half_width(unpack(z)[4], params.beta, self.x_hat)
+        floor = PATH_SPACING_FLOOR * pattern_spacing(params, self.settings.n_pattern)
         x_new = adapted_nodes(
-            m, z, params, self.kappa if kappa is None else kappa, X, self.settings
+            m,
+            z,
+            params,
+            self.kappa if kappa is None else kappa,
+            X,
+            self.settings,
+            d_min=floor if math.isfinite(floor) else 0.0,
         )
         m2, z2 = interpolate(m, z, params, x_new)
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
