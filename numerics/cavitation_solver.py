@@ -24,13 +24,13 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .adaptation import pattern_spacing
 from .cavitation import cavity_indicator, check_p_cav, right_tails
 from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
 from .errors import ConvergenceError
 from .far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
 from .full_sommerfeld import surface_slope
-from .adaptation import pattern_spacing
 from .mesh import make_mesh
 from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
