@@ -427,7 +427,12 @@ def solve_cavitation(
     m, z = path.solve(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     m, z = path.remesh(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     if params.beta != 0.0:
-        m, z = interpolate(m, z, params, adapted_nodes(m, z, params, path.kappa, m.x[-1], settings))
+        # the mesh resolves the target's pattern (adapted with params), the state and the
+        # film are still the smooth cylinder's (cur, beta = 0): building the mesh's surface
+        # with params instead switched the whole pattern on in this one solve (beta = 4,
+        # lam = 100: 30 iterations, no convergence; the beta leg below is the continuation)
+        x_p = adapted_nodes(m, z, params, path.kappa, m.x[-1], settings)
+        m, z = interpolate(m, z, cur, x_p)
         m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < lam0:
