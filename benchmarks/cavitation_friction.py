@@ -14,7 +14,8 @@ lam the beta where mu(beta) turns (the critical beta) in each.
 
 ``--cavitation-table`` takes the cavitating answers (c, h*, mu, wall s) from a table that
 ``benchmarks/cavitation_solve_table.py`` wrote at the same tol (its rows at alpha = 0.1;
-a point it lacks or failed is solved here) instead of solving them again.
+a point it lacks or failed is solved here, or reported as missing with ``--table-only``)
+instead of solving them again.
 """
 
 from __future__ import annotations
@@ -59,9 +60,12 @@ def main(argv=None):
     ap.add_argument("--beta", type=float, nargs="+", default=[0.0, 1.0, 4.0])
     ap.add_argument("--tol", type=float, default=1e-6)
     ap.add_argument("--out", default="results/cavitation_friction.tsv")
-    ap.add_argument("--cavitation-table", help="cavitating answers from this TSV")
+    ap.add_argument("--cavitation-table", nargs="+", help="cavitating answers from these TSVs")
+    ap.add_argument("--table-only", action="store_true", help="never solve the cavitation model")
     a = ap.parse_args(argv)
-    known = _read_table(a.cavitation_table) if a.cavitation_table else {}
+    known = {}
+    for path in a.cavitation_table or ():
+        known.update(_read_table(path))
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     cols = "lam beta c_full h_full mu_full c_cav h_cav mu_cav dmu_rel wall_cav_s error"
     with open(a.out, "w") as f:
@@ -72,7 +76,11 @@ def main(argv=None):
             full, e1 = _solve(params, "full", a.tol)
             cav, e2 = known.get((lam, beta)), ""
             if cav is None:
-                cav, e2 = _solve(params, "cavitation", a.tol)
+                cav, e2 = (
+                    (None, "not in the table")
+                    if a.table_only
+                    else _solve(params, "cavitation", a.tol)
+                )
             vals = [lam, beta]
             for s in (full, cav):
                 vals += [s.c, s.h_star, s.mu] if s else ["nan"] * 3
