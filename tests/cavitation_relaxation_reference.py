@@ -177,6 +177,11 @@ class Scheme:
         return r, J
 
 
+#: a backward-Euler step whose line search fails below this max-norm residual is converged
+#: (its rows' rounding floor, measured 2e-12 at d0 = 2e-3; the steady test is 1e-10)
+ROUNDING_FLOOR = 1e-10
+
+
 def relax(params: n.Params, d0: float = 1e-3, max_steps: int = 4000, tol: float = 1e-10):
     """Relax to a steady state; returns a dict with c, h_star, mu, the fluxes' spread, the
     largest complementarity violations, the steps taken. RuntimeError when max_steps are
@@ -223,6 +228,10 @@ def relax(params: n.Params, d0: float = 1e-3, max_steps: int = 4000, tol: float 
                 if t < 1e-6:
                     break
             if t < 1e-6:
+                # the residual's rounding floor: at (5, 0.1, 1), d0 = 2e-3 the step's rows stop
+                # at |r| ~ 2e-12 (flux differences of K/dx-sized terms), above the 1e-13 test
+                # above, and the step was refused at every tau (|r_ss| stuck at 1.06e-4)
+                ok = np.abs(r).max() < ROUNDING_FLOOR
                 break
             zt = zn
             if np.abs(dz).max() * t < 1e-14 * max(1.0, np.abs(zt).max()):

@@ -19,9 +19,10 @@ from softlube import numerics as n
 # 56 s at load 3): c = 0.9113541, 0.9116417; h* = 0.0709220, 0.0706947; mu = 0.2181592,
 # 0.2188416; Newton (tol 1e-8): c = 0.9122312, h* = 0.0704405, mu = 0.2196226, so the fine
 # relaxation is off by 5.9e-4 (c), 2.5e-4 (h*), 7.8e-4 (mu) against 3x its own change of
-# 8.6e-4, 6.8e-4, 2.0e-3. The patterned scene (5, 0.1, 1) is not in the test: d0 = 4e-3 gives
-# c = -0.74417, mu = 2.67907 (Newton -0.72491, 2.70927), and d0 = 2e-3 did not finish in
-# 10 minutes (numerics/NOTES.md).
+# 8.6e-4, 6.8e-4, 2.0e-3. The patterned scene (5, 0.1, 1) is not in the test: the relaxation
+# now finishes there (d0 = 4e-3, 2e-3, 1e-3: c = -0.74417, -0.74309, -0.74754 against
+# Newton's -0.72491) but does not approach Newton's answer as d0 halves, so this bound fails
+# there; open, numerics/NOTES.md.
 SCENES = [n.Params(0.05, 0.1, 0.0)]
 
 
