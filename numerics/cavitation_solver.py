@@ -24,6 +24,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .adaptation import pattern_spacing
 from .cavitation import cavity_indicator, check_p_cav, right_tails
 from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
@@ -48,6 +49,12 @@ EPS_RESTART = EPS_PATH  # the ladder start when an exact solve from a carried st
 #: eps <= EPS_CAVITY_ROWS: 0, the exact level only
 EPS_CAVITY_ROWS = 0.0
 OUTER_MAX = 8  # active-set updates of the reformation rows' weights per solve
+#: the continuation path's meshes keep their spacing >= this fraction of the pattern floor
+#: 2 alpha/n_pattern (patterned scenes; the target's refinement has none). A reformation
+#: front (theta jumps there, so the smoothed rows do not smooth it) moves by about one node
+#: per Newton iteration; with the indicator's spacing at the front (~3e-5 at lam = 3.8,
+#: alpha = 0.1, beta = 1) a log-lam step of 1/64 moved it ~15 nodes and took 25 iterations
+PATH_SPACING_FLOOR = 1.0 / 8.0
 
 
 def reformation_weights(z, k_w: float = 1.0) -> np.ndarray:
@@ -144,6 +151,10 @@ class _Path:
         # from the solution until they no longer change: an active-set outer loop; from a
         # state carried to a new mesh the weights can be far off, so when that fails the
         # plain rows are solved first (as along the path) and the loop starts there
+        # each cavitated node and midpoint starts from its zone's Couette flux theta = h*/h
+        # (the plain rows leave an interior zone's flux free: a defect of up to 0.54 that the
+        # reformation rows would have to remove in one Newton solve)
+        z = interpolate(m, z, params, m.x, regimes=True, p_cav=self.p_cav)[1]
         try:
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
         except ConvergenceError:
@@ -176,11 +187,42 @@ class _Path:
 
     def remesh(self, m, z, params, stage, kappa=None, step_tol=1e-9):
         X = _half_width(unpack(z)[4], params.beta, self.x_hat)
+        floor = PATH_SPACING_FLOOR * pattern_spacing(params, self.settings.n_pattern)
         x_new = adapted_nodes(
-            m, z, params, self.kappa if kappa is None else kappa, X, self.settings
+            m,
+            z,
+            params,
+            self.kappa if kappa is None else kappa,
+            X,
+            self.settings,
+            d_min=floor if math.isfinite(floor) else 0.0,
         )
         m2, z2 = interpolate(m, z, params, x_new)
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
+
+
+#: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
+#: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
+#: (25 Newton iterations each, ~30 s in all, the trough's zone opening near lam = 95) and 1/32
+#: took 7 iterations
+DS_FIRST = {"beta": 0.5, "loglam": 1.0 / 32.0}
+
+
+def _growth(iterations: int, after_failure: bool) -> float:
+    """Step factor after an accepted continuation step that took this many Newton
+    iterations (its first solve, before the remesh; the limit is 25): keep the step when
+    the attempt before it failed or it took 16-20 iterations, halve it after a step near
+    the limit (> 20), double it otherwise. Measured (one run each, loads 3-6):
+
+    - doubling after every success (the previous rule): lam = 0.5, alpha = 0.1, beta = 1
+      failed 20 times (25 iterations each, ~60% of the leg's 140 s), each right after a
+      success that had followed a failure or needed 15-25 iterations;
+    - doubling only at <= 10 iterations: the smooth cylinder lam = 0.5 took 5x longer
+      (every step there takes 13-15 iterations at any step size, the rupture node moving);
+    - doubling at <= 20: lam = 5, beta = 1 failed 5 times against 2 (<= 10)."""
+    if after_failure or 15 < iterations <= 20:
+        return 1.0
+    return 0.5 if iterations > 20 else 2.0
 
 
 def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
@@ -191,8 +233,8 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         return replace(cur, lam=math.exp(s)) if which == "loglam" else replace(cur, beta=s)
 
     s, s_end = s_of(cur), (math.log(target) if which == "loglam" else target)
-    ds = math.copysign(min(abs(s_end - s), 0.5), s_end - s)
-    prev = None
+    ds = math.copysign(min(abs(s_end - s), DS_FIRST[which]), s_end - s)
+    prev, failed = None, False
     stage = f"cavitation continuation in {'lam' if which == 'loglam' else 'beta'}"
     while s != s_end:
         s_new = s_end if abs(s_end - s) <= abs(ds) * (1 + 1e-12) else s + ds
@@ -204,9 +246,12 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             if min_film(mnew, trial, pnew.lam) > 0.0:
                 guess = trial
         try:
+            it0 = path.iterations
             _, z1 = path.solve(mnew, guess, pnew, stage, step_tol=1e-7, max_iter=25)
+            used = path.iterations - it0
             m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
         except ConvergenceError as exc:
+            failed = True
             ds *= 0.5
             if abs(ds) < 1e-6:
                 raise ConvergenceError(
@@ -217,9 +262,12 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                     stage=stage,
                 ) from None
             continue
+        # (a constant predictor instead, at lam = 5, alpha = 0.1, beta = 1: steps stuck at
+        # ~1% in lam, > 700 s for the leg against ~65 s)
         prev = (interpolate(m, z, pnew, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
-        ds = math.copysign(min(2 * abs(ds), 0.5), s_end - s)
+        ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
+        failed = False
     return m, z, cur
 
 
@@ -253,7 +301,7 @@ def _exact_on(path: _Path, m, z, params: Params, stage: str, step_tol: float):
 def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, step_tol: float):
     X = _half_width(unpack(z)[4], params.beta, path.x_hat)
     x_new = adapted_nodes(m, z, params, kappa, X, path.settings)
-    m2, z2 = interpolate(m, z, params, x_new)
+    m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav)
     return _exact_on(path, m2, z2, params, stage, step_tol)
 
 
@@ -379,7 +427,12 @@ def solve_cavitation(
     m, z = path.solve(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     m, z = path.remesh(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     if params.beta != 0.0:
-        m, z = interpolate(m, z, params, adapted_nodes(m, z, params, path.kappa, m.x[-1], settings))
+        # the mesh resolves the target's pattern (adapted with params), the state and the
+        # film are still the smooth cylinder's (cur, beta = 0): building the mesh's surface
+        # with params instead switched the whole pattern on in this one solve (beta = 4,
+        # lam = 100: 30 iterations, no convergence; the beta leg below is the continuation)
+        x_p = adapted_nodes(m, z, params, path.kappa, m.x[-1], settings)
+        m, z = interpolate(m, z, cur, x_p)
         m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < lam0:
@@ -392,7 +445,7 @@ def solve_cavitation(
     for _ in range(max_refinements):
         m, z = _remesh_exact(path, m, z, params, "cavitation mesh refinement", kappa, step_tol)
         q_f = _scalars(m, z, params, p_cav)
-        mc, zc = interpolate(m, z, params, m.x[::2])
+        mc, zc = interpolate(m, z, params, m.x[::2], regimes=True, p_cav=path.p_cav)
         mc, zc = _exact_on(path, mc, zc, params, "cavitation Richardson coarse mesh", step_tol)
         q_c = _scalars(mc, zc, params, p_cav)
         scale = np.array([max(abs(q_f[0]), abs(q_f[1])), abs(q_f[1]), abs(q_f[2])])

@@ -177,16 +177,16 @@ def patterned():
     # the scene that stalled before the smoothed continuation ("continuation in lam stalled
     # at lam = 95.05") and whose interior zone carried a flux defect of 0.54 before the
     # cavity rows; solve() refuses an answer whose zones do not conserve mass
-    # tol 1e-4: at tol 1e-6 the refinement's re-solve on the finer mesh does not converge
-    # yet (numerics/NOTES.md, open); ~80 s at load 3
-    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-4, model="cavitation")
+    # tol 1e-6: the refinement's re-solves start from the carried regimes and the exact
+    # solve from each zone's Couette flux (numerics/NOTES.md); ~80 s at load 3
+    return n.solve(n.Params(5.0, 0.1, 1.0), tol=1e-6, model="cavitation")
 
 
 @pytest.mark.slow
 def test_patterned_solve_has_several_zones_and_complementarity(patterned):
     s = patterned
     th, p = s.theta, s.p
-    assert s.error_estimate <= 0.5e-4 and s.load == pytest.approx(4 / 3, abs=1e-9)
+    assert s.error_estimate <= 0.5e-6 and s.load == pytest.approx(4 / 3, abs=1e-9)
     # the pattern's trough at the exit opens its own zone ahead of the exit cavity
     assert len(s.cavitated_zones) >= 2 and s.cavitated_zones[-1][1] == np.inf
     full = th > 1 - 1e-12
@@ -199,12 +199,53 @@ def test_patterned_solve_has_several_zones_and_complementarity(patterned):
 @pytest.mark.slow
 def test_patterned_zones_conserve_mass(patterned):
     # In a cavity p' = 0 and the flux is Couette, theta h = h*. Measured
-    # (`python benchmarks/cavitation_mass.py 5 0.1 1 --tol 1e-4`): the interior zone
-    # (0.745, 0.803) 1.4e-12 (the reformation rows pin F = 0 there; the plain rows left
-    # 0.54), the exit zone 1.7e-5, its worst node at x = 24 in the coarse far field (that
-    # zone is pinned by the right-end row through the plain cavity rows' F_i = F_{i+1}).
+    # (`python benchmarks/cavitation_mass.py 5 0.1 1 --tol 1e-6`): 4.4e-16 in the interior
+    # zone (0.746, 0.803) (the reformation rows pin F = 0 there; the plain rows left 0.54)
+    # and in the exit zone (the right-end row pins it; at tol 1e-4, from an unprojected
+    # start, its far field carried 1.7e-5 of Newton's step tolerance)
     s = patterned
     from softlube.numerics.cavitation_solver import mass_defects
 
     d = mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
-    assert len(d) >= 2 and d[0] < 1e-9 and max(d) < 1e-4
+    assert len(d) >= 2 and max(d) < 1e-9
+
+
+def test_a_carried_state_keeps_each_nodes_regime():
+    # an exact-looking state with an interior zone (a reformation, where theta jumps to 1)
+    # and an exit zone: p > 0 and theta = 1 outside the zones, p = 0 and theta = h*/h inside
+    from softlube.numerics import cavitation_newton as cn
+
+    P = n.Params(1.0, 0.1, 0.5)
+    x = np.linspace(-3.0, 3.0, 61)
+    m = make_mesh(x, P)
+    c, H = -0.5, 0.3
+
+    def state(xx, g):
+        cav = ((xx > 0.5) & (xx < 1.2)) | (xx > 2.0)
+        p = np.where(cav, 0.0, 0.1 * (1.0 - (xx / 3.0) ** 2))
+        return cav, p, np.where(cav, H / (p + g - c), 1.0)
+
+    cav_n, p, th = state(x, m.g)
+    # a midpoint is cavitated when both its nodes are (so the scheme's midpoint pressure,
+    # from the nodes' p and fluxes, is 0 there and > 0 on the rupture/reformation intervals)
+    cav_m = cav_n[:-1] & cav_n[1:]
+    thm = np.where(cav_m, state(m.xm, m.gm)[2], 1.0)
+    z = cd.pack(p, th, np.full(x.size, H), thm, c)
+    rng = np.random.default_rng(1)
+    x_new = np.unique(np.concatenate([x, m.xm, rng.uniform(-3.0, 3.0, 200)]))
+    m2, z2 = cn.interpolate(m, z, P, x_new, regimes=True)
+    p2, th2, _, mm2, c2 = cd.unpack(z2)
+    cav2 = th2 < 1.0
+    # the complementarity holds exactly, and a cavity carries its Couette flux theta h = h*
+    assert np.all(p2[cav2] == 0.0) and np.all(th2[~cav2] == 1.0)
+    assert np.abs(th2[cav2] * (p2[cav2] + m2.g[cav2] - c2) / H - 1.0).max() < 1e-14
+    assert np.all((mm2 == 1.0) | (mm2 < 1.0 - 0.3))  # midpoints: full or well inside a zone
+    # a new node at an old node or midpoint keeps its regime
+    for xs, cs_ in ((x, cav_n), (m.xm, cav_m)):
+        k = np.searchsorted(x_new, xs)
+        assert np.array_equal(cav2[k], cs_)
+    # linear interpolation of theta across the jump (regimes=False) leaves new nodes with
+    # 0.7 < theta < 1 and p > 0 next to the reformation point: what this avoids
+    _, zl = cn.interpolate(m, z, P, x_new)
+    pl, thl = cd.unpack(zl)[:2]
+    assert np.any((thl < 1.0) & (thl > 0.7) & (pl > 1e-3))
