@@ -129,13 +129,12 @@ def test_bad_input_exit_2_one_line(args, name, capsys):
 
 
 def test_bad_input_exit_2_from_the_process():
-    # one case (the others run in-process above, through the same main)
-    for args, name in ((["solve", "--lam", "-1"], "lam"),):
-        r = run(*args, "--json")
-        assert r.returncode == 2
-        err = r.stderr.strip().splitlines()
-        assert len(err) == 1 and name in err[0], r.stderr
-        assert "Traceback" not in r.stderr and r.stdout == ""
+    # one case in a real process (the others run in-process above, through the same main)
+    r = run("solve", "--lam", "-1", "--json")
+    assert r.returncode == 2
+    err = r.stderr.strip().splitlines()
+    assert len(err) == 1 and "lam" in err[0], r.stderr
+    assert "Traceback" not in r.stderr and r.stdout == ""
 
 
 def test_non_convergence_exit_3(monkeypatch, capsys):

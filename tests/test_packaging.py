@@ -381,7 +381,7 @@ def clean_env(pythonpath: str | None) -> dict:
     if pythonpath is not None:
         env["PYTHONPATH"] = pythonpath
         # A copy installed elsewhere has no numba cache: its first solve would compile the
-        # kernels afresh (~8.5 s, measured 16.9 s -> ~8 s for the wheel smoke). What is
+        # kernels afresh (~8.5 s; the wheel smoke took 16.9 s with it, 4.8 s without). What is
         # tested here is where the files come from; the loops run as plain Python (the same
         # source, same answer) and their compiled path is what every other solve tests.
         env["NUMBA_DISABLE_JIT"] = "1"
