@@ -10,9 +10,9 @@ writes, under ``out_dir``:
 * ``scaling.json``;
 * ``stability_map.json``, ``stability_map.csv`` and ``stability_map.png``.
 
-The CSVs are rewritten after every finished scene (grid point), so an interrupted run
-keeps what it finished; the JSON, the ratios and the charts are written at the end (the
-ratios are only meaningful within one run).
+The CSVs are written after every finished scene (grid point), the last time with every
+row, so an interrupted run keeps what it finished; the JSON, the ratios and the charts are
+written at the end (the ratios are only meaningful within one run).
 
 ``quick`` runs a two-scene work-precision at tol 1e-3 and 1e-5 (under a minute on an idle
 2-core machine); ``smoke`` one scene, one tol, three solvers (seconds; the tests run it so that
@@ -127,8 +127,7 @@ def _work_precision(out_dir, quick, smoke, log):
         log(f"work-precision: {scene} done")
 
     res = work_precision.run(panel, tols, solvers, progress=scene_done)
-    _write_json(os.path.join(out_dir, "work_precision.json"), res)
-    _write_csv(csv_path, res["rows"], _WP_KEYS)
+    _write_json(os.path.join(out_dir, "work_precision.json"), res)  # the CSV: scene_done
     charts = []
     plt = _pyplot()
     if plt is not None:
@@ -160,8 +159,7 @@ def _stability(out_dir, quick, smoke, log):
 
     rows = stability_map.run(grid, progress=point_done)
     res = {"rows": rows, "summary": stability_map.summary(rows), "grid": grid}
-    _write_json(os.path.join(out_dir, "stability_map.json"), res)
-    _write_csv(csv_path, rows, _SM_KEYS)
+    _write_json(os.path.join(out_dir, "stability_map.json"), res)  # the CSV: point_done
     plt = _pyplot()
     res["charts"] = []
     if plt is not None:
