@@ -160,15 +160,23 @@ def solve_newton(
     st = settings
     spent = 0
     first_error = None
+    continuum = False  # some attempt diagnosed a continuum of states (NonUniqueSolutionError)
     retries = []
-    attempts: list[tuple[str, float]] = []
+    path_tol = max(tol, st.kappa_tol_path)
+    retry_tol = max(tol, st.kappa_tol_path_retry)
+    speeds = start_speeds(params, st)
+    attempts: list[tuple[str, float, float]] = []  # (start, lam0, path accuracy as a tol)
     if start is not None:
         _check_start(params, start)
-        attempts.append(("solution", start.params.lam))
-    attempts += [("rigid", lam0) for lam0 in start_speeds(params, st)]
-    for kind, lam0 in attempts:
+        attempts.append(("solution", start.params.lam, path_tol))
+    attempts += [("rigid", lam0, path_tol) for lam0 in speeds]
+    if retry_tol > path_tol:  # the last resort: coarser path meshes (settings docstring)
+        attempts.append(("rigid", speeds[0], retry_tol))
+    for kind, lam0, a_tol in attempts:
+        if a_tol == retry_tol != path_tol and continuum:
+            continue  # a diagnosed continuum of states: no coarser path may step over it
         ctx = Context(
-            kappa=_kappa(max(tol, st.kappa_tol_path), st),
+            kappa=_kappa(a_tol, st),
             settings=replace(st, n_pattern=st.path_n_pattern),
             model=model,
         )
@@ -183,9 +191,12 @@ def solve_newton(
             spent += ctx.iterations
             retries.append((lam0, exc.message))
             first_error = first_error or exc
+            continuum = continuum or isinstance(exc, NonUniqueSolutionError)
     else:
-        rigid = [f"{v:.3g}" for k, v in attempts[1:] if k == "rigid"]
+        rigid = [f"{v:.3g}" for k, v, t in attempts[1:] if k == "rigid" and t == path_tol]
         also = f" (also tried starting at lam0 = {', '.join(rigid)})" if rigid else ""
+        if retry_tol > path_tol and not continuum:
+            also += f" (and the path on meshes for tol {retry_tol:g})"
         if isinstance(first_error, NonUniqueSolutionError):
             raise NonUniqueSolutionError(
                 first_error.message + also,
@@ -262,7 +273,7 @@ def solve_newton(
     f, cum_drag, cum_lift = forces_and_cumulative(m, z, params, model)
     p, c, H = unpack(z)
     h = model.film(p, m.g, c[0])
-    kind, lam0 = attempts[len(retries)]
+    kind, lam0, a_tol = attempts[len(retries)]
     path = SolvePath(
         start=kind,
         start_lam=lam0,
@@ -270,6 +281,7 @@ def solve_newton(
         steps=tuple(ctx.steps),
         folds=tuple(ctx.folds),
         refinements=rounds,
+        path_tol=a_tol,
     )
     return Solution(
         params=params,

@@ -37,6 +37,10 @@ class SolvePath:
         Turning points passed by arclength: (parameter, value near the fold).
     refinements : int
         Mesh-refinement rounds at the target.
+    path_tol : float or None
+        The accuracy (as a tol) the path's meshes were built for: max(tol,
+        settings.kappa_tol_path), or max(tol, settings.kappa_tol_path_retry) when every
+        start failed on the finer path meshes (the target is refined to tol either way).
     """
 
     start: str
@@ -45,6 +49,7 @@ class SolvePath:
     steps: tuple = ()
     folds: tuple = ()
     refinements: int = 0
+    path_tol: float | None = None
 
     @property
     def natural_steps(self) -> int:

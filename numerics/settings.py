@@ -35,6 +35,14 @@ class SolverSettings:
     kappa_tol_path: float = 1e-5
     """Accuracy (as a tol) of the meshes on the continuation path: coarse enough to be
     cheap, fine enough to resolve the films; the target is refined to the user's tol."""
+    kappa_tol_path_retry: float = 1e-3
+    """Path accuracy of one last attempt (from the first start speed) when every start
+    speed failed for a reason other than a diagnosed continuum of states: on a fold cascade
+    the coarser path meshes turn folds the finer ones cannot. lam = 1e-3, alpha = 0.5,
+    beta = 2: the path at 1e-5 (and 3e-5) stops at lam = 0.0030 ("no step converges"), at 1e-4
+    and 1e-3 it passes ~150 folds and ends at c = 0.8522125010 (tol 1e-8, the two agree to
+    3e-12; the dry contact has c = 0.8447); at lam = 0.0031 ... 0.03, where both paths finish,
+    their c agree to 1e-10."""
     path_step_tol: float = 1e-6
     """Newton step tolerance on the path (the target is re-solved to full accuracy)."""
     path_newton_iter: int = 25
@@ -133,6 +141,7 @@ class SolverSettings:
             "x_hat",
             "lam_rigid",
             "kappa_tol_path",
+            "kappa_tol_path_retry",
             "path_step_tol",
             "loglam_max_step",
             "arc_max_step",

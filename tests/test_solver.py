@@ -289,3 +289,19 @@ def test_solution_does_not_depend_on_the_start_speed():
     assert b.path.start_lam == 100.0 and b.path.retries == ()
     for q in ("c", "h_star", "mu"):
         assert getattr(a, q) == pytest.approx(getattr(b, q), rel=1e-8, abs=0)
+
+
+def test_a_fold_cascade_the_fine_path_cannot_pass_is_passed_on_coarser_path_meshes():
+    # lam = 1e-3, alpha = 0.5, beta = 2 (a point of the stability map): on the path meshes
+    # for tol 1e-5 the arclength corrector stops at lam ~ 0.0030 ("no step converges") from
+    # both start speeds; the last attempt (settings.kappa_tol_path_retry) passes the folds.
+    # Its answer is checked against solve_bvp's collocation of the same BVP (its start is
+    # the Newton solve at tol 1e-4, whose path meshes are the coarse ones anyway). Measured:
+    # they agree to 8e-12 (c) and 1e-10 (h*); tests/relaxation_reference.py (no
+    # continuation, a fixed uniform mesh) gives c = 0.85221250119 at d0 = 1e-4.
+    P = n.Params(1e-3, 0.5, 2.0)
+    s = n.solve(P, tol=1e-8)
+    assert s.path.path_tol == DEFAULT_SETTINGS.kappa_tol_path_retry
+    assert len(s.path.retries) == 2  # both start speeds failed on the finer path meshes
+    b = n.solve(P, tol=1e-8, method="bvp")
+    assert relative_errors(b, s).max() <= s.error_estimate + b.error_estimate
