@@ -52,11 +52,39 @@ are halved, and the match point moves 0.2 into the inlet: the method has no mesh
 are its only knobs.
 
 Reliability: the only unstable legs would be backward integration through the inlet
-meniscus and forward through the contact; the two-sided match avoids both, so the method
-does not degrade at small lam from instability (measured amplification, NOTES). It needs a
-starting guess near the answer (Newton in two unknowns) and a zone structure that does not
-change between the guess and the root (a tangency of g = h* or a reformation event
-touching x_m would be a structural change; such a case is reported by ConvergenceError).
+meniscus and forward through the contact; the two-sided match avoids both
+(:func:`amplification` measures every leg). It needs a starting guess near the answer
+(Newton in two unknowns; :func:`continuation` in beta supplies one) and it follows one
+branch: the march is deterministic in (c, h*), so the zones are whatever that root has.
+
+Measured (``nice -n 10 python tests/cavitation_zone_reference.py LAM ALPHA BETA C0 H0
+[BETA_FROM STEPS]``, load 1-2.4 on 2 cores; values in the table, estimate = max relative
+change over the variants):
+
+| lam, alpha, beta | c | h* | mu | est | cavities | s |
+|---|---|---|---|---|---|---|
+| 5, 0.1, 0 | -0.541228147534 | 1.291047495 | 2.65412892133 | 2.7e-13 | (0.865921, inf) | 1.2 |
+| 100, 0.1, 0 | -15.3030387336 | 18.8970677088 | 13.0491990644 | 5.2e-14 | (1.895792, inf) | 2.3 |
+| 0.5, 0.1, 0 | 0.641862709813 | 0.270456499749 | 0.744298152607 | 6.3e-14 | (0.955154, inf) | 2.9 |
+| 0.05, 0.1, 0 | 0.912231166902 | 0.0704404704554 | 0.219622599695 | 2.7e-14 | (0.991298, inf) | 7.0 |
+| 0.001, 0.1, 0 | 0.990207320985 | 0.00891514067683 | 0.0295662196077 | 3.1e-13 | (0.999561, inf) | 43 |
+| 5, 0.1, 1 | -0.724907131233 | 1.22634506784 | 2.70926983413 | 9.2e-13 | (0.746444, 0.802961), (0.924951, inf) | 9-12 |
+| 5, 0.1, 4 | -1.88087397666 | 0.854398823162 | 2.73521423338 | 7.3e-13 | (0.721837, 0.843588), (0.912053, inf) | 95 (beta path 1 -> 4) |
+| 0.5, 0.1, 1 | 0.371680311324 | 0.165258088393 | 0.859659463678 | 2.5e-12 | (0.927602, inf) | 62 (beta path 0 -> 1) |
+| 0.05, 0.1, 1 | 0.665235587725 | 0.0267864938478 | 0.29078144242 | 2.3e-13 | (0.937772, inf) | 496 (beta path 0 -> 1, 16 steps) |
+
+Smooth rows against the cavitation model's table (numerics/NOTES.md, tol 1e-6): c, h*, mu
+agree to 1.9e-10 .. 2.8e-8 (lam = 1e4: 4.7e-9, 3.9e-9, 2.4e-9), within Newton's estimates.
+Large lam against the exact Swift-Stieber limit with its O(Lambda0) correction: remainders
+1.26e-4, 1.29e-7, 1.29e-10 at lam = 1e2, 1e3, 1e4 (the predicted lam^-3). (5, 0.1, 1): the
+model (main at 3f2a364, tol 1e-6, 19 s) is 2.8e-7, 1.9e-7, 1.3e-7 off in c, h*, mu (its
+estimate 4.1e-7); the relaxation (c = -0.7431 .. -0.7475) is 2.5-3.1% off: its graded inlet
+rows alone reproduce that (benchmarks/cavitation_relaxation_inlet.py). Leg amplification
+(largest growth of a perturbation of p along any integrated leg): 1.0-1.02 at lam = 5,
+1.9 at (0.5, 0.1, 1), 9.7 at (0.05, 0.1, 1), 12 at (0.001, 0.1, 0); one-sided backward
+shooting through the whole inlet would have faced 1.2, 3.0, 12.5 and 21: the meniscus
+instability is mild at every lam measured, so the method is not limited by it there (the
+cost grows at small lam: stiffer film ODE, 43 s at lam = 1e-3).
 """
 
 from __future__ import annotations
