@@ -79,7 +79,7 @@ Large lam against the exact Swift-Stieber limit with its O(Lambda0) correction: 
 1.26e-4, 1.29e-7, 1.29e-10 at lam = 1e2, 1e3, 1e4 (the predicted lam^-3). (5, 0.1, 1): the
 model (main at 3f2a364, tol 1e-6, 19 s) is 2.8e-7, 1.9e-7, 1.3e-7 off in c, h*, mu (its
 estimate 4.1e-7); the relaxation (c = -0.7431 .. -0.7475) is 2.5-3.1% off: its graded inlet
-rows alone reproduce that (benchmarks/cavitation_relaxation_inlet.py). Leg amplification
+rows alone reproduce that (tests/cavitation_relaxation_inlet.py). Leg amplification
 (largest growth of a perturbation of p along any integrated leg): 1.0-1.02 at lam = 5,
 1.9 at (0.5, 0.1, 1), 9.7 at (0.05, 0.1, 1), 12 at (0.001, 0.1, 0); one-sided backward
 shooting through the whole inlet would have faced 1.2, 3.0, 12.5 and 21: the meniscus
@@ -457,8 +457,20 @@ def solve_zones(sc: Scene, c0: float, h0: float, st: Settings = Settings()) -> Z
             dz[j] = 1e-7 * max(1.0, abs(z[j]))
             try:
                 J[:, j] = (residual(*(z + dz), sc, st) - residual(*(z - dz), sc, st)) / (2 * dz[j])
-            except _Invalid:
-                J[:, j] = (residual(*(z + dz), sc, st) - R) / dz[j]
+            except _Invalid:  # one side has no admissible zones: a one-sided difference
+                try:
+                    J[:, j] = (residual(*(z + dz), sc, st) - R) / dz[j]
+                except _Invalid:
+                    try:
+                        J[:, j] = (R - residual(*(z - dz), sc, st)) / dz[j]
+                    except _Invalid as e:
+                        raise ConvergenceError(
+                            f"zone reference: no admissible zones next to {tuple(z)}: {e}",
+                            residual=float(np.abs(R).max()),
+                            iterations=it,
+                            params=sc.__dict__,
+                            stage="zone reference Jacobian",
+                        ) from None
         step = np.linalg.solve(J, -R)
         t = 1.0
         while True:

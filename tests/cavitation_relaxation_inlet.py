@@ -1,6 +1,6 @@
 """Why the relaxation reference misses the patterned cavitating answer: its inlet rows.
 
-    python benchmarks/cavitation_relaxation_inlet.py [D0 ...]
+    python tests/cavitation_relaxation_inlet.py [D0 ...]     (a measurement, not a test)
 
 A hybrid of the two tests-side references at (lam, alpha, beta) = (5, 0.1, 1): the zone
 reference (tests/cavitation_zone_reference.py, exact film ODE and zones) with its inlet leg
@@ -17,13 +17,10 @@ and for uniform inlet nodes (both p_0).
 from __future__ import annotations
 
 import math
-import os
 import sys
 
-import numpy as np
-
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests"))
 import cavitation_zone_reference as Z
+import numpy as np
 from cavitation_relaxation_reference import fixed_nodes
 
 XC = 1.3
