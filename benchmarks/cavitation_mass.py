@@ -1,24 +1,30 @@
 """Mass conservation and wall time of one cavitating solve.
 
     python benchmarks/cavitation_mass.py [LAM ALPHA BETA] [--tol 1e-6] [--p-cav 0]
+                                         [--log] [--pattern-first]
 
 Solves the scene (default lam = 5, alpha = 0.1, beta = 1) with
 ``solve_cavitation(..., check_mass=False)`` and prints c, h*, mu, the node count, the error
 estimate, the Newton iterations, the wall time, and per cavitated zone its ends and
 max |theta h/h* - 1| over its cavitated nodes (in a cavity p' = 0 and the flux is Couette,
 theta h = h*), together with the largest |p - p_cav| where theta < 1 and the largest
-1 - theta where p > p_cav (the complementarity).
+1 - theta where p > p_cav (the complementarity). ``--log`` prints every continuation step
+(parameter, Newton iterations, nodes, seconds since the start); ``--pattern-first`` switches
+the pattern on at lam0 = 100 before the lam leg (``cavitation_solver.PATTERN_AT_TARGET =
+False``, the previous strategy).
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import time
 
 import numpy as np
 
 from softlube import numerics as n
+from softlube.numerics import cavitation_solver as cs
 from softlube.numerics.cavitation_solver import mass_defects, solve_cavitation
 
 
@@ -28,7 +34,14 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=1e-6)
     ap.add_argument("--p-cav", type=float, default=0.0)
     ap.add_argument("--save", help="write x, p, h, theta, c, h* to this .npz")
+    ap.add_argument("--log", action="store_true", help="print every continuation step")
+    ap.add_argument("--pattern-first", action="store_true", help="the previous leg order")
     a = ap.parse_args(argv)
+    if a.log:
+        logging.basicConfig(format="%(relativeCreated)9.0f ms %(message)s")
+        cs.log.setLevel(logging.INFO)
+    if a.pattern_first:
+        cs.PATTERN_AT_TARGET = False
     lam, alpha, beta = a.scene if a.scene else (5.0, 0.1, 1.0)
     t0 = time.perf_counter()
     s = solve_cavitation(n.Params(lam, alpha, beta), tol=a.tol, p_cav=a.p_cav, check_mass=False)

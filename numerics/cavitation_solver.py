@@ -18,6 +18,7 @@ Solves the Elrod-Adams problem of :mod:`numerics.cavitation` with the discretisa
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -38,6 +39,8 @@ from .solution import Solution
 
 __all__ = ["MASS_DEFECT_LIMIT", "CavitationSolution", "mass_defects", "solve_cavitation"]
 
+log = logging.getLogger(__name__)
+
 LAM_RIGID = 100.0
 #: smoothing of the Fischer-Burmeister rows along the start and the continuation path
 #: (zones are born, merge and move there); the target is then solved at eps = EPS_PATH/10,
@@ -55,6 +58,15 @@ OUTER_MAX = 8  # active-set updates of the reformation rows' weights per solve
 #: per Newton iteration; with the indicator's spacing at the front (~3e-5 at lam = 3.8,
 #: alpha = 0.1, beta = 1) a log-lam step of 1/64 moved it ~15 nodes and took 25 iterations
 PATH_SPACING_FLOOR = 1.0 / 8.0
+
+
+#: Newton iterations of one solve_cavitation call (start, legs, ladder, refinement) before
+#: it raises ConvergenceError: a bound on the time a scene that does not converge takes
+ITERATION_BUDGET = 10000
+
+
+class _BudgetSpent(ConvergenceError):
+    """The iteration budget is spent: not a failed step that a smaller step may cure."""
 
 
 def reformation_weights(z, k_w: float = 1.0) -> np.ndarray:
@@ -141,6 +153,14 @@ class _Path:
         self.cavity_weight = 0.0
 
     def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
+        if self.iterations >= ITERATION_BUDGET:
+            raise _BudgetSpent(
+                f"the cavitating solve's budget of {ITERATION_BUDGET} Newton iterations is "
+                f"spent ({m.x.size} nodes)",
+                iterations=self.iterations,
+                params=params.to_dict(),
+                stage=stage,
+            )
         c = unpack(z)[4]
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
         k_w = self.cavity_weight if self.eps <= EPS_CAVITY_ROWS else 0.0
@@ -154,7 +174,12 @@ class _Path:
         # each cavitated node and midpoint starts from its zone's Couette flux theta = h*/h
         # (the plain rows leave an interior zone's flux free: a defect of up to 0.54 that the
         # reformation rows would have to remove in one Newton solve)
-        z = interpolate(m, z, params, m.x, regimes=True, p_cav=self.p_cav)[1]
+        zp = interpolate(m, z, params, m.x, regimes=True, p_cav=self.p_cav)[1]
+        # (not where that closes a film: a guess's node taken as cavitated in a contact,
+        # where g - c < 0; lam = 1e-3, alpha = 0.1, beta = 0.413 stalled there with the
+        # "initial guess has h <= 0" of every step)
+        if min_film(m, zp, params.lam) > 0.0:
+            z = zp
         try:
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
         except ConvergenceError:
@@ -201,6 +226,15 @@ class _Path:
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
 
 
+#: patterned scenes below lam0: continue down in lam on the smooth cylinder (exact rows,
+#: beta = 0) and switch the pattern on in beta at the target lam (True), or switch it on at
+#: lam0 and continue down in lam with the pattern (False; the lam leg below lam ~ 4 at
+#: alpha = 0.1, beta = 1 did not finish in 600 s: its interior zone's reformation front
+#: walked about one node per 1-3 Newton iterations)
+PATTERN_AT_TARGET = True
+BETA_LEG_EXACT = True
+BETA_LEG_EXACT_LAM0 = False
+
 #: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
 #: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
 #: (25 Newton iterations each, ~30 s in all, the trough's zone opening near lam = 95) and 1/32
@@ -225,6 +259,16 @@ def _growth(iterations: int, after_failure: bool) -> float:
     return 0.5 if iterations > 20 else 2.0
 
 
+def _film_kept(m, mnew, z):
+    """z with the film h = p + g - c of its full nodes kept on the surface of mnew (p takes
+    the surface's change, as the coating does in a contact); cavitated nodes keep p. The
+    beta leg's guess where z itself would close the film on the new surface: at lam = 1e-3
+    (h* ~ 0.009) a step of 0.03 in beta moves g by 0.016."""
+    p, th, H, mm, c = unpack(z)
+    p = np.where(th >= 1.0 - 1e-6, p - (mnew.g - m.g), p)
+    return pack(p, th, H, mm, c)
+
+
 def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
     """Natural continuation in 'beta' or 'loglam' with a secant predictor."""
     s_of = (lambda q: math.log(q.lam)) if which == "loglam" else (lambda q: q.beta)
@@ -245,12 +289,27 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             trial = z + (s_new - s) / (s - prev[1]) * (z - prev[0])
             if min_film(mnew, trial, pnew.lam) > 0.0:
                 guess = trial
+        if guess is z and which == "beta" and not min_film(mnew, z, pnew.lam) > 0.0:
+            guess = _film_kept(m, mnew, z)
         try:
             it0 = path.iterations
             _, z1 = path.solve(mnew, guess, pnew, stage, step_tol=1e-7, max_iter=25)
             used = path.iterations - it0
-            m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
+            try:
+                m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
+            except _BudgetSpent:
+                raise
+            except ConvergenceError as exc:
+                # the step's own mesh kept: at small lam the film is so thin that the state
+                # carried to new nodes can close it (lam = 1e-3, alpha = 0.1, beta = 0.4136:
+                # a new node at the rupture got F = p' = -47 from its interpolated film,
+                # its Hermite midpoint h = -3.5e-3, and every step failed there)
+                log.info("%s: the remesh at %s %.6g failed (%s)", stage, which, s_new, exc.message)
+                m1 = mnew
+        except _BudgetSpent:
+            raise
         except ConvergenceError as exc:
+            log.info("%s: %s %.6g -> %.6g failed (%s)", stage, which, s, s_new, exc.message)
             failed = True
             ds *= 0.5
             if abs(ds) < 1e-6:
@@ -262,6 +321,16 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                     stage=stage,
                 ) from None
             continue
+        log.info(
+            "%s: %s %.6g -> %.6g, %d iterations, %d nodes, %d in all",
+            stage,
+            which,
+            s,
+            s_new,
+            used,
+            m1.x.size,
+            path.iterations,
+        )
         # (a constant predictor instead, at lam = 5, alpha = 0.1, beta = 1: steps stuck at
         # ~1% in lam, > 700 s for the leg against ~65 s)
         prev = (interpolate(m, z, pnew, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
@@ -414,10 +483,13 @@ def solve_cavitation(
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
     path = _Path(p_cav, (2880.0 * max(tol, 1e-5) / 2000.0) ** 0.2, settings)
-    if params.beta == 0.0:  # one exit cavity: the exact rows follow the path (tested)
-        path.eps = 0.0
     x_hat, max_nodes = settings.x_hat, settings.max_nodes
     lam0 = max(params.lam, LAM_RIGID)
+    # the pattern switched on at the target lam (after the smooth cylinder's lam leg) or at
+    # lam0 (before it): see PATTERN_AT_TARGET
+    late = PATTERN_AT_TARGET and params.lam < lam0
+    if params.beta == 0.0 or late:  # one exit cavity: the exact rows follow the path (tested)
+        path.eps = 0.0
     x, p, th, Hs, c = _rigid_start(lam0, x_hat)
     cur = Params(lam0, params.alpha, 0.0, params.phase)
     m = make_mesh(x, cur)
@@ -426,7 +498,12 @@ def solve_cavitation(
     z = pack(p, th, np.full(x.size, Hs), thm, c)
     m, z = path.solve(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     m, z = path.remesh(m, z, cur, "cavitation rigid start", step_tol=1e-7)
+    if late:
+        m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     if params.beta != 0.0:
+        path.eps = EPS_PATH
+        if BETA_LEG_EXACT and (late or BETA_LEG_EXACT_LAM0):
+            path.eps, path.cavity_weight = 0.0, 1.0
         # the mesh resolves the target's pattern (adapted with params), the state and the
         # film are still the smooth cylinder's (cur, beta = 0): building the mesh's surface
         # with params instead switched the whole pattern on in this one solve (beta = 4,
@@ -435,7 +512,7 @@ def solve_cavitation(
         m, z = interpolate(m, z, cur, x_p)
         m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
-    if params.lam < lam0:
+    if params.lam < cur.lam:
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     path.cavity_weight = 1.0
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
