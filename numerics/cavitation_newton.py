@@ -14,7 +14,7 @@ so the indicator concentrates nodes there (the spacing settles at ~kappa^5/|jump
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -81,6 +81,10 @@ def _scaled_step(dz, z):
     )
 
 
+#: a residual max-norm at which Newton stops (relative to max(1, P_s)): rounding level
+RESIDUAL_FLOOR = 1e-14
+
+
 @dataclass(frozen=True)
 class CavSystem:
     """The discrete cavitation problem on one mesh, in the form the generic Newton of
@@ -89,13 +93,18 @@ class CavSystem:
 
     mesh: Mesh
     prob: CavProblem
+    #: max-norm of the residual last evaluated (Newton evaluates the current iterate last
+    #: before it measures the step)
+    last: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
     def params(self) -> Params:
         return self.prob.params
 
     def residual(self, z, jacobian=True):
-        return self.prob.residual(self.mesh, z, jacobian)
+        r, J = self.prob.residual(self.mesh, z, jacobian)
+        self.last["r"] = float(np.abs(r).max())
+        return r, J
 
     def admissible(self, z) -> bool:
         return bool(min_film(self.mesh, z, self.prob.params.lam) > 0.0)
@@ -104,8 +113,13 @@ class CavSystem:
     def solve(J, rhs):
         return solve_linear(J, rhs)
 
-    @staticmethod
-    def step_size(dz, z) -> float:
+    def step_size(self, dz, z) -> float:
+        """The scaled step; 0 once the residual is at the rounding floor (RESIDUAL_FLOOR
+        times max(1, P_s)), where a badly conditioned system's steps stay above step_tol:
+        lam = 0.05, alpha = 0.1, beta = 4, residual 9.9e-16 and steps of 1e-8 for 40
+        iterations of the refined mesh's exact solve."""
+        if self.last.get("r", np.inf) <= RESIDUAL_FLOOR * max(1.0, self.prob.P_s):
+            return 0.0
         return _scaled_step(dz, z)
 
 
@@ -197,6 +211,7 @@ def interpolate(
     *,
     regimes: bool = False,
     p_cav: float = 0.0,
+    film_linear: bool = False,
 ):
     """z carried to the nodes x_new: p by its cubic Hermite interpolant (falling back to a
     log-linear film where that would thin the film), theta and m linearly through the
@@ -210,7 +225,14 @@ def interpolate(
     cavity indicator's ramp with p > p_cav (lam = 5, alpha = 0.1, beta = 1: theta = 0.994,
     residual 0.2 on its reformation row, Newton steps of scaled size 4-20 that did not
     converge in 40 iterations nor down the smoothing ladder; with the regimes carried the
-    same re-solve takes 8 iterations)."""
+    same re-solve takes 8 iterations).
+
+    ``film_linear=True``: p = h - g + c with the film h log-linear through the old nodes
+    and midpoints (positive wherever the old state's film is), in place of p's cubic
+    Hermite interpolant. At small lam F = p' = lam (h - h*)/h^3 is so steep in h that an
+    interval resolves p but not p': lam = 0.05, alpha = 0.1, beta = 4, the path's state
+    with F = -68 and -81 at the ends of an interval whose secant slope is -32; p's
+    interpolant at new nodes there halved the film and closed a Hermite midpoint film."""
     lam = params.lam
     p, _, H, _, c = unpack(z)
     y, F, P, T = merged(mesh, z, lam)
@@ -228,7 +250,7 @@ def interpolate(
     )
     g_new = surface(x_new, params)
     h_log = np.exp(np.interp(x_new, y, np.log(P + surface(y, params) - c)))
-    bad = ~(p_new + g_new - c > 0.5 * h_log)
+    bad = ~(p_new + g_new - c > 0.5 * h_log) | film_linear
     p_new[bad] = h_log[bad] - g_new[bad] + c
     xm = 0.5 * (x_new[:-1] + x_new[1:])
     th_new = np.minimum(np.interp(x_new, y, T), 1.0)

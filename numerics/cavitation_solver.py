@@ -228,12 +228,23 @@ class _Path:
 
 #: patterned scenes below lam0: continue down in lam on the smooth cylinder (exact rows,
 #: beta = 0) and switch the pattern on in beta at the target lam (True), or switch it on at
-#: lam0 and continue down in lam with the pattern (False; the lam leg below lam ~ 4 at
-#: alpha = 0.1, beta = 1 did not finish in 600 s: its interior zone's reformation front
-#: walked about one node per 1-3 Newton iterations)
+#: lam0 and continue down in lam with the pattern (False; with the smoothed rows on that lam
+#: leg, below lam ~ 4 at alpha = 0.1, beta = 1 it did not finish in 600 s: its interior
+#: zone's reformation front walked about one node per 1-3 Newton iterations). The two
+#: routes can reach different steady states at small lam (numerics/NOTES.md: at
+#: (0.5, 0.1, 1) True gives the zone-shooting reference's one-zone state)
 PATTERN_AT_TARGET = True
+#: the beta leg at the target lam with the exact rows and the reformation rows (eps = 0,
+#: the outer loop of _Path._outer) instead of the smoothed plain rows: with the smoothed
+#: rows lam = 0.05, alpha = 0.1 stalled at beta = 0.584 (an interior zone's free flux, the
+#: front walking) and (5, 0.1, 4) failed at the smoothing ladder's exact level
 BETA_LEG_EXACT = True
+#: the same at lam0 (the route of lam >= 100 and of PATTERN_AT_TARGET = False); off: the
+#: lam >= 100 rows keep their measured route
 BETA_LEG_EXACT_LAM0 = False
+#: the lam leg with the pattern on (PATTERN_AT_TARGET = False) with the exact rows; off:
+#: the smoothed rows (measured both ways in numerics/NOTES.md)
+LAM_LEG_EXACT = False
 
 #: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
 #: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
@@ -333,7 +344,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         )
         # (a constant predictor instead, at lam = 5, alpha = 0.1, beta = 1: steps stuck at
         # ~1% in lam, > 700 s for the leg against ~65 s)
-        prev = (interpolate(m, z, pnew, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
+        prev = (interpolate(m, z, cur, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
         ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
         failed = False
@@ -371,6 +382,11 @@ def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, s
     X = _half_width(unpack(z)[4], params.beta, path.x_hat)
     x_new = adapted_nodes(m, z, params, kappa, X, path.settings)
     m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav)
+    if not min_film(m2, z2, params.lam) > 0.0:
+        # the carried state closes the film where the mesh resolves p but not p' (lam =
+        # 0.05, alpha = 0.1, beta = 4); carry the film log-linearly instead
+        log.info("%s: carried with the film log-linear", stage)
+        m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav, film_linear=True)
     return _exact_on(path, m2, z2, params, stage, step_tol)
 
 
@@ -513,6 +529,8 @@ def solve_cavitation(
         m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < cur.lam:
+        if LAM_LEG_EXACT:
+            path.eps, path.cavity_weight = 0.0, 1.0
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     path.cavity_weight = 1.0
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")

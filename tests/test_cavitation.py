@@ -249,3 +249,39 @@ def test_a_carried_state_keeps_each_nodes_regime():
     _, zl = cn.interpolate(m, z, P, x_new)
     pl, thl = cd.unpack(zl)[:2]
     assert np.any((thl < 1.0) & (thl > 0.7) & (pl > 1e-3))
+
+
+def test_the_iteration_budget_ends_a_solve_with_diagnostics(monkeypatch):
+    # a solve that does not converge must end: past the budget the next Newton solve raises
+    # (here after the rigid start's first solve, which takes more than 3 iterations)
+    from softlube.numerics import cavitation_solver as cs
+
+    monkeypatch.setattr(cs, "ITERATION_BUDGET", 3)
+    with pytest.raises(n.ConvergenceError, match="budget of 3 Newton iterations") as exc:
+        n.solve(n.Params(100.0, 0.1, 0.0), tol=1e-6, model="cavitation")
+    assert exc.value.stage == "cavitation rigid start" and exc.value.iterations > 3
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("lam", "beta", "ref"),
+    [
+        # the zone-shooting reference (tests/cavitation_zone_reference.py, branch zoneref:
+        # an ODE shooting across each zone's exact edges, its own variants agree to 1e-12):
+        # c, h*, mu and the zones
+        (0.5, 1.0, (0.371680311324, 0.165258088393, 0.859659463678, 1)),
+        (5.0, 4.0, (-1.88087397666, 0.854398823162, 2.73521423338, 2)),
+    ],
+)
+def test_patterned_small_lam_solves_match_the_zone_shooting_reference(lam, beta, ref):
+    # below lam0 = 100 the path goes down in lam on the smooth cylinder and switches the
+    # pattern on in beta at the target lam (the lam leg with the pattern on did not finish
+    # in 600 s for either scene). Measured (tol 1e-6): (0.5, 1) within 4.9e-9 (c),
+    # 1.8e-9 (h*), 2.6e-8 (mu) of the reference, estimate 1.6e-7; (5, 4) within 8.2e-9,
+    # 1.6e-8 and 3.2e-7 (mu; estimate 3.2e-7). The bound is tol: the estimate did not always
+    # cover the error (6.7e-7 in mu against 1.5e-7 on another path, numerics/NOTES.md)
+    s = n.solve(n.Params(lam, 0.1, beta), tol=1e-6, model="cavitation")
+    c, h, mu, zones = ref
+    assert len(s.cavitated_zones) == zones
+    assert abs(s.c - c) / max(abs(c), h) < 1e-6
+    assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
