@@ -37,7 +37,14 @@ from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 
-__all__ = ["MASS_DEFECT_LIMIT", "CavitationSolution", "mass_defects", "solve_cavitation"]
+__all__ = [
+    "MASS_DEFECT_LIMIT",
+    "REFORMATION_JUMP_LIMIT",
+    "CavitationSolution",
+    "mass_defects",
+    "reformation_jumps",
+    "solve_cavitation",
+]
 
 log = logging.getLogger(__name__)
 
@@ -448,6 +455,27 @@ def _scalars(m, z, params, p_cav):
 MASS_DEFECT_LIMIT = 1e-3
 
 
+#: Largest pressure a returned solution may carry at the first full node after a cavitated
+#: zone, relative to max |p - p_cav|: p is continuous at a reformation (p = p_cav there), so
+#: that node's p - p_cav is O(spacing x p'). Measured (tol 1e-6): 1.5e-4, 2.5e-4, 1.4e-4 at
+#: (lam, alpha, beta) = (5, 0.1, 1), (5, 0.1, 4), (100, 0.1, 4) (the first two match the
+#: zone-shooting reference); 7.7e-2 at the two-zone state the default path reaches at
+#: (0.05, 0.1, 1), and p = 0.105 at (0.5, 0.1, 1) by another path: mesh-dependent states
+#: with a pressure jump across one interval of 1e-8-1e-6, whose midpoint liquid fraction m
+#: was 4e7 and 1e5 (2-3 at a true reformation); their c moved 3e-6 and 3e-4 between tol
+#: 1e-6 and 1e-8, far beyond their Richardson estimates (numerics/NOTES.md)
+REFORMATION_JUMP_LIMIT = 1e-2
+
+
+def reformation_jumps(p, theta, p_cav: float) -> tuple[float, ...]:
+    """Per reformation (a cavitated node followed by a full one), (p - p_cav) at the full
+    node over max |p - p_cav|: small at a true reformation, where p is continuous."""
+    cav = theta < 1.0 - 1e-9
+    ends = np.flatnonzero(cav[:-1] & ~cav[1:])
+    scale = max(float(np.abs(p - p_cav).max()), 1e-300)
+    return tuple(float((p[e + 1] - p_cav) / scale) for e in ends)
+
+
 def mass_defects(x, h, theta, h_star, zones) -> tuple[float, ...]:
     """Per cavitated zone, max |theta h / h* - 1| over its cavitated nodes: in a cavity p' = 0
     and the flux lam h theta - h^3 p' = lam h* is Couette, so theta h = h* (mass conservation)."""
@@ -495,6 +523,9 @@ def solve_cavitation(
     of the converged discrete solution does not conserve mass (:func:`mass_defects` above
     ``MASS_DEFECT_LIMIT``; a guard: the reformation rows make interior zones conserve mass,
     numerics/NOTES.md), and such an answer is not returned.
+    Raises ``ConvergenceError`` (stage "cavitation reformation") when the pressure at the
+    first full node after a zone exceeds ``REFORMATION_JUMP_LIMIT`` max|p - p_cav|
+    (:func:`reformation_jumps`; p is continuous at a reformation).
     ``check_mass=False`` returns it anyway, for diagnosing the defect."""
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
@@ -571,6 +602,17 @@ def solve_cavitation(
             iterations=path.iterations,
             params=params.to_dict(),
             stage="cavitation mass conservation",
+        )
+    jumps = reformation_jumps(p, th, p_cav)
+    if check_mass and jumps and max(jumps) > REFORMATION_JUMP_LIMIT:
+        raise ConvergenceError(
+            f"the pressure jumps by {max(jumps):.2g} max|p - p_cav| at a reformation point "
+            f"(> {REFORMATION_JUMP_LIMIT:g}: p is continuous there; a mesh-dependent "
+            "discrete state, numerics/NOTES.md)",
+            residual=max(jumps),
+            iterations=path.iterations,
+            params=params.to_dict(),
+            stage="cavitation reformation",
         )
     return CavitationSolution(
         params=params,

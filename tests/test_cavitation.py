@@ -285,3 +285,27 @@ def test_patterned_small_lam_solves_match_the_zone_shooting_reference(lam, beta,
     assert len(s.cavitated_zones) == zones
     assert abs(s.c - c) / max(abs(c), h) < 1e-6
     assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
+
+
+def test_reformation_jumps_closed_form():
+    from softlube.numerics import cavitation_solver as cs
+
+    # p continuous at the reformation (0 at the zone's last node, small after it) against a
+    # jump to 0.5 max|p| at the first full node
+    theta = np.array([1.0, 1.0, 0.6, 0.5, 1.0, 1.0])
+    smooth = np.array([1.0, 0.2, 0.0, 0.0, 1e-4, 0.1])
+    jump = np.array([1.0, 0.2, 0.0, 0.0, 0.5, 0.6])
+    assert cs.reformation_jumps(smooth, theta, 0.0) == (pytest.approx(1e-4, rel=1e-12),)
+    assert cs.reformation_jumps(jump, theta, 0.0) == (pytest.approx(0.5, rel=1e-12),)
+    assert cs.reformation_jumps(smooth, np.ones(6), 0.0) == ()
+
+
+@pytest.mark.slow
+def test_a_pressure_jump_at_a_reformation_is_refused():
+    # (0.05, 0.1, 1): the default path reaches a two-zone state whose groove zone (0.758,
+    # 0.819) reforms with a pressure jump of 7.7e-2 max|p| across one interval (the
+    # zone-shooting reference has one zone there; the state's c moves 3e-6 between tol
+    # 1e-6 and 1e-8, numerics/NOTES.md): refused, not returned
+    with pytest.raises(n.ConvergenceError, match="jumps by") as exc:
+        n.solve(n.Params(0.05, 0.1, 1.0), tol=1e-6, model="cavitation")
+    assert exc.value.stage == "cavitation reformation" and exc.value.residual > 1e-2
