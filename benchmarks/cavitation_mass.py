@@ -2,6 +2,7 @@
 
     python benchmarks/cavitation_mass.py [LAM ALPHA BETA] [--tol 1e-6] [--p-cav 0]
                                          [--log] [--pattern-first]
+                                         [--pattern-lam-min LAM_P]
 
 Solves the scene (default lam = 5, alpha = 0.1, beta = 1) with
 ``solve_cavitation(..., check_mass=False)`` and prints c, h*, mu, the node count, the error
@@ -11,7 +12,8 @@ theta h = h*), together with the largest |p - p_cav| where theta < 1 and the lar
 1 - theta where p > p_cav (the complementarity). ``--log`` prints every continuation step
 (parameter, Newton iterations, nodes, seconds since the start); ``--pattern-first`` switches
 the pattern on at lam0 = 100 before the lam leg (``cavitation_solver.PATTERN_AT_TARGET =
-False``, the previous strategy).
+False``, the previous strategy); ``--pattern-lam-min`` sets
+``cavitation_solver.PATTERN_LAM_MIN`` (the pattern switched on at max(lam, LAM_P)).
 """
 
 from __future__ import annotations
@@ -36,7 +38,10 @@ def main(argv=None):
     ap.add_argument("--save", help="write x, p, h, theta, c, h* to this .npz")
     ap.add_argument("--log", action="store_true", help="print every continuation step")
     ap.add_argument("--pattern-first", action="store_true", help="the previous leg order")
+    ap.add_argument("--pattern-lam-min", type=float, help="cavitation_solver.PATTERN_LAM_MIN")
     a = ap.parse_args(argv)
+    if a.pattern_lam_min is not None:
+        cs.PATTERN_LAM_MIN = a.pattern_lam_min
     if a.log:
         logging.basicConfig(format="%(relativeCreated)9.0f ms %(message)s")
         cs.log.setLevel(logging.INFO)

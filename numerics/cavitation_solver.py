@@ -246,6 +246,9 @@ PATTERN_AT_TARGET = True
 #: rows lam = 0.05, alpha = 0.1 stalled at beta = 0.584 (an interior zone's free flux, the
 #: front walking) and (5, 0.1, 4) failed at the smoothing ladder's exact level
 BETA_LEG_EXACT = True
+#: with PATTERN_AT_TARGET, the pattern is switched on at max(lam, PATTERN_LAM_MIN) and the
+#: lam leg below it runs with the pattern on and the exact rows
+PATTERN_LAM_MIN = 0.0
 #: the same at lam0 (the route of lam >= 100 and of PATTERN_AT_TARGET = False); off: the
 #: lam >= 100 rows keep their measured route
 BETA_LEG_EXACT_LAM0 = False
@@ -546,7 +549,7 @@ def solve_cavitation(
     m, z = path.solve(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     m, z = path.remesh(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     if late:
-        m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
+        m, z, cur = _continue(path, m, z, cur, "loglam", max(params.lam, PATTERN_LAM_MIN))
     if params.beta != 0.0:
         path.eps = EPS_PATH
         if BETA_LEG_EXACT and (late or BETA_LEG_EXACT_LAM0):
