@@ -18,6 +18,7 @@ Solves the Elrod-Adams problem of :mod:`numerics.cavitation` with the discretisa
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -36,7 +37,16 @@ from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 
-__all__ = ["MASS_DEFECT_LIMIT", "CavitationSolution", "mass_defects", "solve_cavitation"]
+__all__ = [
+    "MASS_DEFECT_LIMIT",
+    "REFORMATION_JUMP_LIMIT",
+    "CavitationSolution",
+    "mass_defects",
+    "reformation_jumps",
+    "solve_cavitation",
+]
+
+log = logging.getLogger(__name__)
 
 LAM_RIGID = 100.0
 #: smoothing of the Fischer-Burmeister rows along the start and the continuation path
@@ -55,6 +65,15 @@ OUTER_MAX = 8  # active-set updates of the reformation rows' weights per solve
 #: per Newton iteration; with the indicator's spacing at the front (~3e-5 at lam = 3.8,
 #: alpha = 0.1, beta = 1) a log-lam step of 1/64 moved it ~15 nodes and took 25 iterations
 PATH_SPACING_FLOOR = 1.0 / 8.0
+
+
+#: Newton iterations of one solve_cavitation call (start, legs, ladder, refinement) before
+#: it raises ConvergenceError: a bound on the time a scene that does not converge takes
+ITERATION_BUDGET = 10000
+
+
+class _BudgetSpent(ConvergenceError):
+    """The iteration budget is spent: not a failed step that a smaller step may cure."""
 
 
 def reformation_weights(z, k_w: float = 1.0) -> np.ndarray:
@@ -141,6 +160,14 @@ class _Path:
         self.cavity_weight = 0.0
 
     def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
+        if self.iterations >= ITERATION_BUDGET:
+            raise _BudgetSpent(
+                f"the cavitating solve's budget of {ITERATION_BUDGET} Newton iterations is "
+                f"spent ({m.x.size} nodes)",
+                iterations=self.iterations,
+                params=params.to_dict(),
+                stage=stage,
+            )
         c = unpack(z)[4]
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
         k_w = self.cavity_weight if self.eps <= EPS_CAVITY_ROWS else 0.0
@@ -154,7 +181,12 @@ class _Path:
         # each cavitated node and midpoint starts from its zone's Couette flux theta = h*/h
         # (the plain rows leave an interior zone's flux free: a defect of up to 0.54 that the
         # reformation rows would have to remove in one Newton solve)
-        z = interpolate(m, z, params, m.x, regimes=True, p_cav=self.p_cav)[1]
+        zp = interpolate(m, z, params, m.x, regimes=True, p_cav=self.p_cav)[1]
+        # (not where that closes a film: a guess's node taken as cavitated in a contact,
+        # where g - c < 0; lam = 1e-3, alpha = 0.1, beta = 0.413 stalled there with the
+        # "initial guess has h <= 0" of every step)
+        if min_film(m, zp, params.lam) > 0.0:
+            z = zp
         try:
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
         except ConvergenceError:
@@ -201,6 +233,29 @@ class _Path:
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
 
 
+#: patterned scenes below lam0: continue down in lam on the smooth cylinder (exact rows,
+#: beta = 0) and switch the pattern on in beta at the target lam (True), or switch it on at
+#: lam0 and continue down in lam with the pattern (False; with the smoothed rows on that lam
+#: leg, below lam ~ 4 at alpha = 0.1, beta = 1 it did not finish in 600 s: its interior
+#: zone's reformation front walked about one node per 1-3 Newton iterations). The two
+#: routes can reach different steady states at small lam (numerics/NOTES.md: at
+#: (0.5, 0.1, 1) True gives the zone-shooting reference's one-zone state)
+PATTERN_AT_TARGET = True
+#: the beta leg at the target lam with the exact rows and the reformation rows (eps = 0,
+#: the outer loop of _Path._outer) instead of the smoothed plain rows: with the smoothed
+#: rows lam = 0.05, alpha = 0.1 stalled at beta = 0.584 (an interior zone's free flux, the
+#: front walking) and (5, 0.1, 4) failed at the smoothing ladder's exact level
+BETA_LEG_EXACT = True
+#: with PATTERN_AT_TARGET, the pattern is switched on at max(lam, PATTERN_LAM_MIN) and the
+#: lam leg below it runs with the pattern on and the exact rows
+PATTERN_LAM_MIN = 0.0
+#: the same at lam0 (the route of lam >= 100 and of PATTERN_AT_TARGET = False); off: the
+#: lam >= 100 rows keep their measured route
+BETA_LEG_EXACT_LAM0 = False
+#: the lam leg with the pattern on (PATTERN_AT_TARGET = False) with the exact rows; off:
+#: the smoothed rows (measured both ways in numerics/NOTES.md)
+LAM_LEG_EXACT = False
+
 #: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
 #: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
 #: (25 Newton iterations each, ~30 s in all, the trough's zone opening near lam = 95) and 1/32
@@ -225,6 +280,16 @@ def _growth(iterations: int, after_failure: bool) -> float:
     return 0.5 if iterations > 20 else 2.0
 
 
+def _film_kept(m, mnew, z):
+    """z with the film h = p + g - c of its full nodes kept on the surface of mnew (p takes
+    the surface's change, as the coating does in a contact); cavitated nodes keep p. The
+    beta leg's guess where z itself would close the film on the new surface: at lam = 1e-3
+    (h* ~ 0.009) a step of 0.03 in beta moves g by 0.016."""
+    p, th, H, mm, c = unpack(z)
+    p = np.where(th >= 1.0 - 1e-6, p - (mnew.g - m.g), p)
+    return pack(p, th, H, mm, c)
+
+
 def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
     """Natural continuation in 'beta' or 'loglam' with a secant predictor."""
     s_of = (lambda q: math.log(q.lam)) if which == "loglam" else (lambda q: q.beta)
@@ -245,12 +310,27 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             trial = z + (s_new - s) / (s - prev[1]) * (z - prev[0])
             if min_film(mnew, trial, pnew.lam) > 0.0:
                 guess = trial
+        if guess is z and which == "beta" and not min_film(mnew, z, pnew.lam) > 0.0:
+            guess = _film_kept(m, mnew, z)
         try:
             it0 = path.iterations
             _, z1 = path.solve(mnew, guess, pnew, stage, step_tol=1e-7, max_iter=25)
             used = path.iterations - it0
-            m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
+            try:
+                m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
+            except _BudgetSpent:
+                raise
+            except ConvergenceError as exc:
+                # the step's own mesh kept: at small lam the film is so thin that the state
+                # carried to new nodes can close it (lam = 1e-3, alpha = 0.1, beta = 0.4136:
+                # a new node at the rupture got F = p' = -47 from its interpolated film,
+                # its Hermite midpoint h = -3.5e-3, and every step failed there)
+                log.info("%s: the remesh at %s %.6g failed (%s)", stage, which, s_new, exc.message)
+                m1 = mnew
+        except _BudgetSpent:
+            raise
         except ConvergenceError as exc:
+            log.info("%s: %s %.6g -> %.6g failed (%s)", stage, which, s, s_new, exc.message)
             failed = True
             ds *= 0.5
             if abs(ds) < 1e-6:
@@ -262,9 +342,19 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                     stage=stage,
                 ) from None
             continue
+        log.info(
+            "%s: %s %.6g -> %.6g, %d iterations, %d nodes, %d in all",
+            stage,
+            which,
+            s,
+            s_new,
+            used,
+            m1.x.size,
+            path.iterations,
+        )
         # (a constant predictor instead, at lam = 5, alpha = 0.1, beta = 1: steps stuck at
         # ~1% in lam, > 700 s for the leg against ~65 s)
-        prev = (interpolate(m, z, pnew, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
+        prev = (interpolate(m, z, cur, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
         ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
         failed = False
@@ -302,6 +392,11 @@ def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, s
     X = _half_width(unpack(z)[4], params.beta, path.x_hat)
     x_new = adapted_nodes(m, z, params, kappa, X, path.settings)
     m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav)
+    if not min_film(m2, z2, params.lam) > 0.0:
+        # the carried state closes the film where the mesh resolves p but not p' (lam =
+        # 0.05, alpha = 0.1, beta = 4); carry the film log-linearly instead
+        log.info("%s: carried with the film log-linear", stage)
+        m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav, film_linear=True)
     return _exact_on(path, m2, z2, params, stage, step_tol)
 
 
@@ -363,6 +458,27 @@ def _scalars(m, z, params, p_cav):
 MASS_DEFECT_LIMIT = 1e-3
 
 
+#: Largest pressure a returned solution may carry at the first full node after a cavitated
+#: zone, relative to max |p - p_cav|: p is continuous at a reformation (p = p_cav there), so
+#: that node's p - p_cav is O(spacing x p'). Measured (tol 1e-6): 1.5e-4, 2.5e-4, 1.4e-4 at
+#: (lam, alpha, beta) = (5, 0.1, 1), (5, 0.1, 4), (100, 0.1, 4) (the first two match the
+#: zone-shooting reference); 7.7e-2 at the two-zone state the default path reaches at
+#: (0.05, 0.1, 1), and p = 0.105 at (0.5, 0.1, 1) by another path: mesh-dependent states
+#: with a pressure jump across one interval of 1e-8-1e-6, whose midpoint liquid fraction m
+#: was 4e7 and 1e5 (2-3 at a true reformation); their c moved 3e-6 and 3e-4 between tol
+#: 1e-6 and 1e-8, far beyond their Richardson estimates (numerics/NOTES.md)
+REFORMATION_JUMP_LIMIT = 1e-2
+
+
+def reformation_jumps(p, theta, p_cav: float) -> tuple[float, ...]:
+    """Per reformation (a cavitated node followed by a full one), (p - p_cav) at the full
+    node over max |p - p_cav|: small at a true reformation, where p is continuous."""
+    cav = theta < 1.0 - 1e-9
+    ends = np.flatnonzero(cav[:-1] & ~cav[1:])
+    scale = max(float(np.abs(p - p_cav).max()), 1e-300)
+    return tuple(float((p[e + 1] - p_cav) / scale) for e in ends)
+
+
 def mass_defects(x, h, theta, h_star, zones) -> tuple[float, ...]:
     """Per cavitated zone, max |theta h / h* - 1| over its cavitated nodes: in a cavity p' = 0
     and the flux lam h theta - h^3 p' = lam h* is Couette, so theta h = h* (mass conservation)."""
@@ -410,14 +526,20 @@ def solve_cavitation(
     of the converged discrete solution does not conserve mass (:func:`mass_defects` above
     ``MASS_DEFECT_LIMIT``; a guard: the reformation rows make interior zones conserve mass,
     numerics/NOTES.md), and such an answer is not returned.
+    Raises ``ConvergenceError`` (stage "cavitation reformation") when the pressure at the
+    first full node after a zone exceeds ``REFORMATION_JUMP_LIMIT`` max|p - p_cav|
+    (:func:`reformation_jumps`; p is continuous at a reformation).
     ``check_mass=False`` returns it anyway, for diagnosing the defect."""
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
     path = _Path(p_cav, (2880.0 * max(tol, 1e-5) / 2000.0) ** 0.2, settings)
-    if params.beta == 0.0:  # one exit cavity: the exact rows follow the path (tested)
-        path.eps = 0.0
     x_hat, max_nodes = settings.x_hat, settings.max_nodes
     lam0 = max(params.lam, LAM_RIGID)
+    # the pattern switched on at the target lam (after the smooth cylinder's lam leg) or at
+    # lam0 (before it): see PATTERN_AT_TARGET
+    late = PATTERN_AT_TARGET and params.lam < lam0
+    if params.beta == 0.0 or late:  # one exit cavity: the exact rows follow the path (tested)
+        path.eps = 0.0
     x, p, th, Hs, c = _rigid_start(lam0, x_hat)
     cur = Params(lam0, params.alpha, 0.0, params.phase)
     m = make_mesh(x, cur)
@@ -426,7 +548,12 @@ def solve_cavitation(
     z = pack(p, th, np.full(x.size, Hs), thm, c)
     m, z = path.solve(m, z, cur, "cavitation rigid start", step_tol=1e-7)
     m, z = path.remesh(m, z, cur, "cavitation rigid start", step_tol=1e-7)
+    if late:
+        m, z, cur = _continue(path, m, z, cur, "loglam", max(params.lam, PATTERN_LAM_MIN))
     if params.beta != 0.0:
+        path.eps = EPS_PATH
+        if BETA_LEG_EXACT and (late or BETA_LEG_EXACT_LAM0):
+            path.eps, path.cavity_weight = 0.0, 1.0
         # the mesh resolves the target's pattern (adapted with params), the state and the
         # film are still the smooth cylinder's (cur, beta = 0): building the mesh's surface
         # with params instead switched the whole pattern on in this one solve (beta = 4,
@@ -435,7 +562,9 @@ def solve_cavitation(
         m, z = interpolate(m, z, cur, x_p)
         m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
-    if params.lam < lam0:
+    if params.lam < cur.lam:
+        if LAM_LEG_EXACT:
+            path.eps, path.cavity_weight = 0.0, 1.0
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     path.cavity_weight = 1.0
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
@@ -476,6 +605,17 @@ def solve_cavitation(
             iterations=path.iterations,
             params=params.to_dict(),
             stage="cavitation mass conservation",
+        )
+    jumps = reformation_jumps(p, th, p_cav)
+    if check_mass and jumps and max(jumps) > REFORMATION_JUMP_LIMIT:
+        raise ConvergenceError(
+            f"the pressure jumps by {max(jumps):.2g} max|p - p_cav| at a reformation point "
+            f"(> {REFORMATION_JUMP_LIMIT:g}: p is continuous there; a mesh-dependent "
+            "discrete state, numerics/NOTES.md)",
+            residual=max(jumps),
+            iterations=path.iterations,
+            params=params.to_dict(),
+            stage="cavitation reformation",
         )
     return CavitationSolution(
         params=params,
