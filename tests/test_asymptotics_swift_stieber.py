@@ -55,12 +55,13 @@ def test_exit_equation_root_is_the_quadrature_exit():
             lambda X: 6 * (1 + X * X - Hs) / (1 + X * X) ** 3,
             -np.inf,
             Xe,
-            epsabs=1e-15,
-            epsrel=1e-14,
+            epsabs=1e-13,
+            epsrel=1e-13,
         )[0]
 
     Xe = brentq(P_exit, 0.3, 0.7, xtol=1e-15, rtol=1e-15)
-    # measured difference 2.8e-16; quad's own error is ~1e-14
+    # quad's error ~1e-13 moves the root by about as much (dP/dX_e = O(1)); asking for 1e-15
+    # only drew quad's roundoff warning (measured difference 2.8e-16 with either request)
     assert abs(Xe - float(r["X_e"])) < 1e-12
     assert abs(float(r["X_e"]) - 0.4751) < 1e-4  # the classical Swift-Stieber value 0.475
     assert abs(float(r["H_star"]) - (1 + Xe * Xe)) < 1e-12
