@@ -628,7 +628,7 @@ def amplification(sol: ZoneSolution, n: int = 200001) -> dict:
 
 
 def values_line(ref: Reference) -> str:
-    """One line of /work/runs/zoneref_values.txt: the scene, c, h*, mu, the estimates, zones."""
+    """One line of results: the scene, c, h*, mu, the estimates, the cavities."""
     s, sc = ref.solution, ref.solution.scene
     zones = ";".join(f"({a:.6f},{b:.6f})" for a, b in s.cavities)
     return (

@@ -266,8 +266,8 @@ def test_the_iteration_budget_ends_a_solve_with_diagnostics(monkeypatch):
 @pytest.mark.parametrize(
     ("lam", "beta", "ref"),
     [
-        # the zone-shooting reference (tests/cavitation_zone_reference.py, branch zoneref:
-        # an ODE shooting across each zone's exact edges, its own variants agree to 1e-12):
+        # the zone-shooting reference (tests/cavitation_zone_reference.py: an ODE shooting
+        # across each zone's exact edges, its own variants agree to 1e-12):
         # c, h*, mu and the zones
         (0.5, 1.0, (0.371680311324, 0.165258088393, 0.859659463678, 1)),
         (5.0, 4.0, (-1.88087397666, 0.854398823162, 2.73521423338, 2)),
