@@ -3,10 +3,10 @@ the reference panel is solved once per session, and the repository root is not a
 package.
 
 Three tiers, each on every core (pytest-xdist, pyproject's addopts): ``pytest`` (the fast
-suite; target ~2 minutes on two cores, measured 98 s), ``pytest --runslow`` (adds the
+suite; target ~2 minutes on two cores, measured 65 s), ``pytest --runslow`` (adds the
 ``slow`` checks: fine meshes, small lam, the independent reference on the whole panel, the
 full verification group, a representative subset of the box grid; target ~10 minutes on two
-cores, measured 8 min 21 s) and
+cores, measured 4 min 2 s) and
 ``pytest --runslow --runsweep`` (adds the ``sweep`` cases: the whole 126-case box grid, a
 parameter sweep rather than a test, ~20 minutes of CPU). ``--runsweep`` alone runs the
 sweep cases but still skips the slow ones."""
