@@ -241,20 +241,10 @@ class _Path:
 #: routes can reach different steady states at small lam (numerics/NOTES.md: at
 #: (0.5, 0.1, 1) True gives the zone-shooting reference's one-zone state)
 PATTERN_AT_TARGET = True
-#: the beta leg at the target lam with the exact rows and the reformation rows (eps = 0,
-#: the outer loop of _Path._outer) instead of the smoothed plain rows: with the smoothed
-#: rows lam = 0.05, alpha = 0.1 stalled at beta = 0.584 (an interior zone's free flux, the
-#: front walking) and (5, 0.1, 4) failed at the smoothing ladder's exact level
-BETA_LEG_EXACT = True
 #: with PATTERN_AT_TARGET, the pattern is switched on at max(lam, PATTERN_LAM_MIN) and the
-#: lam leg below it runs with the pattern on and the exact rows
+#: lam leg below it runs with the pattern on and the exact rows. Off (0): at (0.05, 0.02, 1)
+#: that route reaches a two-zone state that is not a steady state (numerics/NOTES.md)
 PATTERN_LAM_MIN = 0.0
-#: the same at lam0 (the route of lam >= 100 and of PATTERN_AT_TARGET = False); off: the
-#: lam >= 100 rows keep their measured route
-BETA_LEG_EXACT_LAM0 = False
-#: the lam leg with the pattern on (PATTERN_AT_TARGET = False) with the exact rows; off:
-#: the smoothed rows (measured both ways in numerics/NOTES.md)
-LAM_LEG_EXACT = False
 
 #: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
 #: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
@@ -552,7 +542,11 @@ def solve_cavitation(
         m, z, cur = _continue(path, m, z, cur, "loglam", max(params.lam, PATTERN_LAM_MIN))
     if params.beta != 0.0:
         path.eps = EPS_PATH
-        if BETA_LEG_EXACT and (late or BETA_LEG_EXACT_LAM0):
+        if late:
+            # the beta leg at the target lam with the exact rows and the reformation rows
+            # (eps = 0, the outer loop of _Path._outer): with the smoothed plain rows lam =
+            # 0.05, alpha = 0.1 stalled at beta = 0.584 (an interior zone's free flux, the
+            # front walking) and (5, 0.1, 4) failed at the smoothing ladder's exact level
             path.eps, path.cavity_weight = 0.0, 1.0
         # the mesh resolves the target's pattern (adapted with params), the state and the
         # film are still the smooth cylinder's (cur, beta = 0): building the mesh's surface
@@ -563,8 +557,6 @@ def solve_cavitation(
         m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < cur.lam:
-        if LAM_LEG_EXACT:
-            path.eps, path.cavity_weight = 0.0, 1.0
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     path.cavity_weight = 1.0
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
