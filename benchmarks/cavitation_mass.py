@@ -2,7 +2,8 @@
 
     python benchmarks/cavitation_mass.py [LAM ALPHA BETA] [--tol 1e-6] [--p-cav 0]
                                          [--log] [--pattern-first]
-                                         [--pattern-lam-min LAM_P]
+                                         [--pattern-lam-min LAM_P] [--phase PHASE]
+                                         [--arclength]
 
 Solves the scene (default lam = 5, alpha = 0.1, beta = 1) with
 ``solve_cavitation(..., check_mass=False)`` and prints c, h*, mu, the node count, the error
@@ -10,10 +11,13 @@ estimate, the Newton iterations, the wall time, and per cavitated zone its ends 
 max |theta h/h* - 1| over its cavitated nodes (in a cavity p' = 0 and the flux is Couette,
 theta h = h*), together with the largest |p - p_cav| where theta < 1 and the largest
 1 - theta where p > p_cav (the complementarity). ``--log`` prints every continuation step
-(parameter, Newton iterations, nodes, seconds since the start); ``--pattern-first`` switches
+(parameter, Newton iterations, nodes, seconds since the start; the arclength steps in
+beta too); ``--pattern-first`` switches
 the pattern on at lam0 = 100 before the lam leg (``cavitation_solver.PATTERN_AT_TARGET =
 False``, the previous strategy); ``--pattern-lam-min`` sets
-``cavitation_solver.PATTERN_LAM_MIN`` (the pattern switched on at max(lam, LAM_P)).
+``cavitation_solver.PATTERN_LAM_MIN`` (the pattern switched on at max(lam, LAM_P));
+``--arclength`` turns on pseudo-arclength in beta at a stall of the beta leg
+(``cavitation_solver.ARCLENGTH_BETA``, off by default: numerics/NOTES.md).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ import time
 import numpy as np
 
 from softlube import numerics as n
+from softlube.numerics import cavitation_arclength as ca
 from softlube.numerics import cavitation_solver as cs
 from softlube.numerics.cavitation_solver import mass_defects, solve_cavitation
 
@@ -39,17 +44,26 @@ def main(argv=None):
     ap.add_argument("--log", action="store_true", help="print every continuation step")
     ap.add_argument("--pattern-first", action="store_true", help="the previous leg order")
     ap.add_argument("--pattern-lam-min", type=float, help="cavitation_solver.PATTERN_LAM_MIN")
+    ap.add_argument("--phase", type=float, default=0.0, help="the pattern's phase")
+    ap.add_argument(
+        "--arclength", action="store_true", help="cavitation_solver.ARCLENGTH_BETA = True"
+    )
     a = ap.parse_args(argv)
     if a.pattern_lam_min is not None:
         cs.PATTERN_LAM_MIN = a.pattern_lam_min
     if a.log:
         logging.basicConfig(format="%(relativeCreated)9.0f ms %(message)s")
         cs.log.setLevel(logging.INFO)
+        ca.log.setLevel(logging.INFO)
     if a.pattern_first:
         cs.PATTERN_AT_TARGET = False
+    if a.arclength:
+        cs.ARCLENGTH_BETA = True
     lam, alpha, beta = a.scene if a.scene else (5.0, 0.1, 1.0)
     t0 = time.perf_counter()
-    s = solve_cavitation(n.Params(lam, alpha, beta), tol=a.tol, p_cav=a.p_cav, check_mass=False)
+    s = solve_cavitation(
+        n.Params(lam, alpha, beta, a.phase), tol=a.tol, p_cav=a.p_cav, check_mass=False
+    )
     wall = time.perf_counter() - t0
     print(
         f"lam={lam:g} alpha={alpha:g} beta={beta:g} tol={a.tol:g}: c={s.c:.10g} "

@@ -27,6 +27,7 @@ from .cavitation_discretisation import (
     solve_linear,
     unpack,
 )
+from .far_field import pressure_tail
 from .full_sommerfeld import surface
 from .mesh import Mesh, make_mesh
 from .newton import newton as damped_newton
@@ -249,8 +250,15 @@ def interpolate(
         + (t3 - t2) * dx * Fn[i + 1]
     )
     g_new = surface(x_new, params)
-    h_log = np.exp(np.interp(x_new, y, np.log(P + surface(y, params) - c)))
-    bad = ~(p_new + g_new - c > 0.5 * h_log) | film_linear
+    # a guess with a closed film (the solver's projection of a continuation guess) gives NaN
+    # here and is refused by its callers' min_film > 0 (not a FloatingPointError)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        h_log = np.exp(np.interp(x_new, y, np.log(P + surface(y, params) - c)))
+    # film_linear on the thin film only (h < 10 h*): in the far field, where h >> h* and
+    # p ~ lam/(3x^3), the log-linear film across intervals of 0.05 is off by ~1e-2 in h and
+    # so in p (lam = 7.9e-3, alpha = 0.46, beta = -2.58: p = -1.1e-2 at x = -4 .. -8 and
+    # no convergence from there, numerics/NOTES.md)
+    bad = ~(p_new + g_new - c > 0.5 * h_log) | (film_linear & (h_log < 10.0 * H[0]))
     p_new[bad] = h_log[bad] - g_new[bad] + c
     xm = 0.5 * (x_new[:-1] + x_new[1:])
     th_new = np.minimum(np.interp(x_new, y, T), 1.0)
@@ -275,4 +283,26 @@ def interpolate(
         th_new = np.where(on, np.minimum(H[0] / (p_new + m_out.g - c), 1.0), 1.0)
         hm = 0.5 * (p_new[:-1] + p_new[1:]) + m_out.gm - c
         m_new = np.where(om, np.minimum(H[0] / hm, 1.0), 1.0)
+    # with film_linear, new nodes beyond the old ends (the half-width grows with
+    # |c| + |beta|/2) take the far field: the log-linear film extrapolates h as a constant
+    # (lam = 7.9e-3, alpha = 0.46, beta = -2.58: the target's mesh reached x = +-41.8
+    # against the path's +-40.0, p = -151 there, the load row's residual 274, no
+    # convergence). Not without it: there p's cubic is extrapolated as before (the far
+    # field there moved the answer at (5, 0.1, 1) by 3.8e-7 in c, numerics/NOTES.md)
+    out = ((x_new < x[0]) | (x_new > x[-1])) & film_linear
+    if out.any():
+        xo = x_new[out]
+        T = pressure_tail(xo, c, H[0], params)[0]
+        p_o = np.where(xo < x[0], T, np.maximum(T, p_cav))
+        h_o = p_o + m_out.g[out] - c
+        p_new[out] = p_o
+        th_new[out] = np.where(p_o > p_cav, 1.0, np.minimum(H[0] / h_o, 1.0))
+        mo = (m_out.xm < x[0]) | (m_out.xm > x[-1])
+        if mo.any():  # (film_linear here)
+            xmo = m_out.xm[mo]
+            Tm = pressure_tail(xmo, c, H[0], params)[0]
+            pm_o = np.where(xmo < x[0], Tm, np.maximum(Tm, p_cav))
+            m_new[mo] = np.where(
+                pm_o > p_cav, 1.0, np.minimum(H[0] / (pm_o + m_out.gm[mo] - c), 1.0)
+            )
     return m_out, pack(p_new, th_new, np.full(x_new.size, H[0]), m_new, c)

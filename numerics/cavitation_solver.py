@@ -14,6 +14,11 @@ Solves the Elrod-Adams problem of :mod:`numerics.cavitation` with the discretisa
    against the every-other-node mesh; shrink the spacing until the estimate <= tol/2.
    The estimate divides by 2^1 - 1 = 1, not 15: intervals that hold a rupture or
    reformation point lose order (measured: see RICHARDSON_DIVISOR).
+
+A stall of the beta leg raises ConvergenceError with its diagnosis (the branch's tangent at
+the last converged state and :func:`flank_ratio`); ``ARCLENGTH_BETA`` would continue there
+by pseudo-arclength in beta (:mod:`numerics.cavitation_arclength`; off: at lam = 1e-3 the
+branch beyond is vertical in beta and it did not pass, numerics/NOTES.md).
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ import numpy as np
 
 from .adaptation import pattern_spacing
 from .cavitation import cavity_indicator, check_p_cav, right_tails
+from .cavitation_arclength import ArcPoint, arclength_beta, resolve_at_c, tangent
 from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
 from .errors import ConvergenceError
@@ -41,6 +47,7 @@ __all__ = [
     "MASS_DEFECT_LIMIT",
     "REFORMATION_JUMP_LIMIT",
     "CavitationSolution",
+    "flank_ratio",
     "mass_defects",
     "reformation_jumps",
     "solve_cavitation",
@@ -324,8 +331,19 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             failed = True
             ds *= 0.5
             if abs(ds) < 1e-6:
+                if which == "beta" and ARCLENGTH_BETA and path.eps == 0.0:
+                    # a stall of the exact beta leg: pseudo-arclength past it (a near-vertical
+                    # branch at lam = 1e-3, numerics/NOTES.md), then natural steps again
+                    m, z, cur = _arclength_leg(path, m, z, cur, target)
+                    prev, failed = None, False
+                    s = s_of(cur)
+                    ds = math.copysign(min(abs(s_end - s), 1e-3), s_end - s)
+                    if s == s_end:
+                        break
+                    continue
                 raise ConvergenceError(
-                    f"{stage} stalled at {which} = {s:.6g} (step < 1e-6)",
+                    f"{stage} stalled at {which} = {s:.6g} (step < 1e-6)"
+                    + (_beta_stall_diagnosis(path, m, z, cur) if which == "beta" else ""),
                     residual=exc.residual,
                     iterations=path.iterations,
                     params=cur.to_dict(),
@@ -349,6 +367,124 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
         failed = False
     return m, z, cur
+
+
+def flank_ratio(m, z, params: Params, near: float | None = None) -> tuple[float, float]:
+    """(ratio, x): the steepest descent -g'(x) of the surface under the sealed film (full
+    nodes with h <= 2 h*) over the largest slope a full film can balance there,
+    max_h F(h) = max_h lam (h - h*)/h^3 = 4 lam/(27 h*^2) (at h = 3h*/2). In a thin film
+    p' = F(h) ~ -g' (h nearly constant along the coating's deformed surface), so where
+    the ratio exceeds 1 no such film exists on that flank: the film there must open
+    (numerics/NOTES.md: the beta leg's stall at lam = 1e-3, ratio 1.006). ``near``: only
+    within a pattern half-period alpha of that x (where the branch's tangent peaks).
+    (nan, nan) without a sealed film there."""
+    p, th, H, _, c = unpack(z)
+    h = p + m.g - c
+    sealed = (th >= 1.0) & (h <= 2.0 * H[0])
+    if near is not None:
+        sealed &= np.abs(m.x - near) <= params.alpha
+    if not sealed.any():
+        return math.nan, math.nan
+    slope = -surface_slope(m.x, params)[sealed]
+    k = int(np.argmax(slope))
+    return float(slope[k] / (4.0 * params.lam / (27.0 * H[0] ** 2))), float(m.x[sealed][k])
+
+
+def _beta_stall_diagnosis(path: _Path, m, z, params: Params) -> str:
+    """A stall's diagnostics: dc/dbeta and the largest |dp/dbeta| on the branch's tangent at
+    the last converged state (the exact rows; a fold or a near-vertical branch makes them
+    large), and :func:`flank_ratio`."""
+    out, near = [], None
+    if path.eps == 0.0:
+        try:
+            w = reformation_weights(z, path.cavity_weight)
+            t = tangent(ArcPoint(m.x, z, params.beta), params, path.p_cav, w)
+            dz = t[:-1] / t[-1]
+            dp = unpack(dz)[0]
+            k = int(np.argmax(np.abs(dp)))
+            near = float(m.x[k])
+            out.append(
+                f"dc/dbeta = {dz[-1]:.3g}, max |dp/dbeta| = {abs(dp[k]):.3g} at x = {m.x[k]:.4g}"
+            )
+        except (np.linalg.LinAlgError, ValueError, FloatingPointError):
+            out.append("tangent not computed (singular Jacobian)")
+    ratio, xr = flank_ratio(m, z, params, near)
+    where = "" if near is None else f" within alpha of x = {near:.4g}"
+    out.append(
+        f"steepest flank under the sealed film{where}: -g' / (4 lam/(27 h*^2)) = {ratio:.4g} "
+        f"at x = {xr:.4g}"
+    )
+    return "; " + "; ".join(out)
+
+
+#: at a stall of the exact beta leg, continue by pseudo-arclength in beta
+#: (:mod:`numerics.cavitation_arclength`) instead of raising. Off: at (1e-3, 0.1, 1) the
+#: branch beyond the stall is vertical in beta (t_b ~ 1e-6, beta constant to 1e-9 over 230
+#: steps while the contact's first groove opens and its pressure falls toward a cavity), and
+#: no step converged there, with or without remeshing (numerics/NOTES.md); an experiment
+#: switch (benchmarks/cavitation_mass.py --arclength)
+ARCLENGTH_BETA = False
+#: arclength steps per stall (each a corrector of <= 20 Newton iterations)
+ARCLENGTH_MAX_STEPS = 2000
+#: accepted arclength steps between remeshes (0: none)
+ARCLENGTH_REMESH_EVERY = 5
+
+
+def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
+    """Pseudo-arclength in beta from the converged (m, z) at cur toward beta = target on
+    m's nodes, until the branch is past cur.beta and heading to the target; (mesh, z,
+    params) there. Counts its Newton iterations in the path's budget."""
+    stage = "cavitation arclength in beta"
+
+    def count(it):
+        path.iterations += it
+        if path.iterations >= ITERATION_BUDGET:
+            raise _BudgetSpent(
+                f"the cavitating solve's budget of {ITERATION_BUDGET} Newton iterations is "
+                f"spent ({m.x.size} nodes)",
+                iterations=path.iterations,
+                params=cur.to_dict(),
+                stage=stage,
+            )
+
+    def weights_of(zz):
+        return reformation_weights(zz, path.cavity_weight)
+
+    def remesh(pt):
+        # the path's mesh rule at the branch point, then the point re-solved there at
+        # fixed c (beta free; the branch can be vertical in beta)
+        q = replace(cur, beta=pt.beta)
+        mq = make_mesh(pt.x, q)
+        X = _half_width(pt.z[-1], q.beta, path.x_hat)
+        floor = PATH_SPACING_FLOOR * pattern_spacing(q, path.settings.n_pattern)
+        d_min = floor if math.isfinite(floor) else 0.0
+        x_new = adapted_nodes(mq, pt.z, q, path.kappa, X, path.settings, d_min=d_min)
+        m2, z2 = interpolate(mq, pt.z, q, x_new)
+        if not min_film(m2, z2, q.lam) > 0.0:
+            m2, z2 = interpolate(mq, pt.z, q, x_new, film_linear=True)
+        try:
+            return resolve_at_c(x_new, z2, pt.beta, q, path.p_cav, weights_of, stage)
+        except ConvergenceError as exc:
+            count(exc.iterations or 0)
+            raise
+
+    log.info("%s: from beta %.8g (%d nodes)", stage, cur.beta, m.x.size)
+    pt, _ = arclength_beta(
+        ArcPoint(m.x, z, cur.beta),
+        cur,
+        path.p_cav,
+        weights_of,
+        target,
+        ds0=1e-4,
+        escape=1e-3 / max(abs(target - cur.beta), 1e-12),
+        max_steps=ARCLENGTH_MAX_STEPS,
+        count=count,
+        remesh=remesh if ARCLENGTH_REMESH_EVERY else None,
+        remesh_every=max(ARCLENGTH_REMESH_EVERY, 1),
+        stage=stage,
+    )
+    new = replace(cur, beta=pt.beta)
+    return make_mesh(pt.x, new), pt.z, new
 
 
 def _unsmooth(path: _Path, m, z, params: Params, stage: str, step_tol: float = 1e-9):
@@ -387,6 +523,11 @@ def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, s
         # 0.05, alpha = 0.1, beta = 4); carry the film log-linearly instead
         log.info("%s: carried with the film log-linear", stage)
         m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav, film_linear=True)
+    if not min_film(m2, z2, params.lam) > 0.0:
+        # still closed (a Hermite midpoint film next to a zone's edge): without the regimes
+        # (the exact solve's own projection is skipped where it would close a film)
+        log.info("%s: carried without the regimes", stage)
+        m2, z2 = interpolate(m, z, params, x_new, film_linear=True)
     return _exact_on(path, m2, z2, params, stage, step_tol)
 
 

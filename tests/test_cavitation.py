@@ -309,3 +309,95 @@ def test_a_pressure_jump_at_a_reformation_is_refused():
     with pytest.raises(n.ConvergenceError, match="jumps by") as exc:
         n.solve(n.Params(0.05, 0.1, 1.0), tol=1e-6, model="cavitation")
     assert exc.value.stage == "cavitation reformation" and exc.value.residual > 1e-2
+
+
+def test_arclength_step_solves_the_extended_system():
+    # pseudo-arclength in beta (cavitation_arclength): dr/dbeta against a central difference
+    # at another step, the block elimination against a dense solve of
+    # [[J_z, dr/dbeta], [t_z, t_b]], and the tangent against J_z t_z + dr/dbeta t_b = 0
+    from dataclasses import replace
+
+    from softlube.numerics import cavitation_arclength as ca
+
+    P = n.Params(2.0, 0.3, 0.4, 0.2)
+    rng = np.random.default_rng(1)
+    x = np.sort(np.concatenate([[-20, 20], rng.uniform(-20, 20, 30)]))
+    m = make_mesh(x, P)
+    p = 0.5 * np.exp(-(x**2)) + 0.1 * rng.standard_normal(x.size)
+    z = cd.pack(
+        p, 1 - 0.3 * rng.random(x.size), np.full(x.size, 0.8), 1 - 0.3 * rng.random(x.size - 1), 0.3
+    )
+    w = rng.choice([0.0, 1.0], x.size - 1)  # reformation rows held fixed, as in the solver
+    P_s = float(np.abs(p).max())
+    J = cd.residual_and_jacobian(m, z, P, 0.0, P_s, cavity_weight=w)[1]
+    rb = ca.beta_derivative(x, z, P, 0.0, P_s, w)
+    e = 1e-4
+    rpm = [
+        cd.residual_and_jacobian(make_mesh(x, q), z, q, 0.0, P_s, False, cavity_weight=w)[0]
+        for q in (replace(P, beta=P.beta + e), replace(P, beta=P.beta - e))
+    ]
+    assert np.abs(rb - (rpm[0] - rpm[1]) / (2 * e)).max() < 1e-6 * np.abs(rb).max()
+    tz, tb, rhs = rng.standard_normal(z.size), 0.3, rng.standard_normal(z.size + 1)
+    dense = np.block([[J.to_dense(), rb[:, None]], [tz[None, :], np.array([[tb]])]])
+    want = np.linalg.solve(dense, rhs)
+    got = ca._bordered(J, rb, tz, tb, rhs)
+    assert np.abs(got - want).max() < 1e-9 * np.abs(want).max()
+    t = ca.tangent(ca.ArcPoint(x, z, P.beta), P, 0.0, w)
+    assert t[-1] > 0.0
+    assert np.abs(J.to_dense() @ t[:-1] + rb * t[-1]).max() < 1e-9 * np.abs(J.to_dense()).max()
+
+
+def test_a_carried_state_beyond_the_old_ends_takes_the_far_field():
+    # the target's mesh can reach past the path's (its half-width grows with |c| + |beta|/2):
+    # with the film carried log-linearly, new nodes there take the far-field pressure
+    # (far_field.pressure_tail: p ~ lam/(3x^3) on the left, max(T, p_cav) on the right with
+    # theta = h*/h in a ruptured exit), not the log-linear film's constant extrapolation
+    # (p = -151 at lam = 7.9e-3, numerics/NOTES.md)
+    from softlube.numerics import cavitation_newton as cn
+    from softlube.numerics.far_field import pressure_tail
+
+    P = n.Params(1.0, 0.1, 0.5)
+    x = np.linspace(-20.0, 20.0, 401)
+    m = make_mesh(x, P)
+    c, H = 0.5, 0.2
+    cav = x > 1.0
+    p = np.where(cav, 0.0, np.maximum(1.0 - x**2, 0.0) + P.lam / (3.0 * (np.abs(x) + 1.0) ** 3))
+    th = np.where(cav, np.minimum(H / (p + m.g - c), 1.0), 1.0)
+    thm = np.where(cav[:-1] & cav[1:], np.minimum(H / (m.gm - c), 1.0), 1.0)
+    z = cd.pack(p, th, np.full(x.size, H), thm, c)
+    x_new = np.linspace(-24.0, 24.0, 961)
+    for kw in ({"film_linear": True}, {"regimes": True, "film_linear": True}):
+        m2, z2 = cn.interpolate(m, z, P, x_new, **kw)
+        p2, th2 = cd.unpack(z2)[:2]
+        left, right = x_new < -20.0, x_new > 20.0
+        T = np.zeros(x_new.size)
+        T[left | right] = pressure_tail(x_new[left | right], c, H, P)[0]
+        assert np.abs(p2[left] - T[left]).max() <= 1e-15 * np.abs(T[left]).max()
+        assert np.all(p2[right] == np.maximum(T[right], 0.0)) and np.all(T[right] < 0.0)
+        h2 = p2 + m2.g - c
+        assert np.abs(th2[right] * h2[right] / H - 1.0).max() < 1e-14
+
+
+@pytest.mark.slow
+def test_the_small_lam_beta_stall_is_diagnosed():
+    # lam = 1e-3, alpha = 0.1, beta = 1: the beta leg stalls at beta ~ 0.62 where the sealed
+    # film in the contact can no longer follow the pattern's steepest descending flank: in a
+    # thin full film p' = F(h) = lam (h - h*)/h^3 balances -g', and F is at most
+    # 4 lam/(27 h*^2) (at h = 3h*/2, elementary calculus), so the leg stalls once -g' on that
+    # flank reaches this bound (measured 1.006 at the stall, 0.999 at beta = 0.588; the
+    # arclength branch beyond is vertical in beta, numerics/NOTES.md). The error names it.
+    import re
+
+    with pytest.raises(n.ConvergenceError, match="stalled at beta") as exc:
+        n.solve(n.Params(1e-3, 0.1, 1.0), tol=1e-6, model="cavitation")
+    assert exc.value.stage == "cavitation continuation in beta"
+    ratio = float(re.search(r"27 h\*\^2\)\) = ([0-9.eE+-]+)", exc.value.message).group(1))
+    # the tangent peaks in the contact's first groove, x ~ -0.765 (the flank at -0.75)
+    x_peak = float(
+        re.search(r"dp/dbeta\| = [0-9.eE+-]+ at x = ([0-9.eE+-]+)", exc.value.message).group(1)
+    )
+    assert -0.85 < x_peak < -0.65
+    assert 0.99 < ratio < 1.03, exc.value.message
+    # measured stalls 0.6181-0.6196 (the rounding of the linear algebra moves it)
+    beta = float(re.search(r"stalled at beta = ([0-9.]+)", exc.value.message).group(1))
+    assert 0.6 < beta < 0.64
