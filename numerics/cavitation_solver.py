@@ -15,7 +15,9 @@ Solves the Elrod-Adams problem of :mod:`numerics.cavitation` with the discretisa
    The estimate divides by 2^1 - 1 = 1, not 15: intervals that hold a rupture or
    reformation point lose order (measured: see RICHARDSON_DIVISOR).
 
-A stall of the beta leg raises ConvergenceError with its diagnosis (the branch's tangent at
+A stall of the exact beta leg where the first full node after a reformation reaches
+p = p_cav tries one step with that node cavitated (:func:`_front_switch_step`, the zone
+taking the node); otherwise the stall raises ConvergenceError with its diagnosis (the branch's tangent at
 the last converged state and :func:`flank_ratio`); ``ARCLENGTH_BETA`` would continue there
 by pseudo-arclength in beta (:mod:`numerics.cavitation_arclength`; off: at lam = 1e-3 the
 branch beyond is vertical in beta and it did not pass, numerics/NOTES.md).
@@ -296,7 +298,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
 
     s, s_end = s_of(cur), (math.log(target) if which == "loglam" else target)
     ds = math.copysign(min(abs(s_end - s), DS_FIRST[which]), s_end - s)
-    prev, failed = None, False
+    prev, failed, switched = None, False, False
     stage = f"cavitation continuation in {'lam' if which == 'loglam' else 'beta'}"
     while s != s_end:
         s_new = s_end if abs(s_end - s) <= abs(ds) * (1 + 1e-12) else s + ds
@@ -330,6 +332,16 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             log.info("%s: %s %.6g -> %.6g failed (%s)", stage, which, s, s_new, exc.message)
             failed = True
             ds *= 0.5
+            if abs(ds) < 1e-6 and which == "beta" and path.eps == 0.0 and not switched:
+                # a reformation front that must cross a node: carry that node as cavitated
+                switched = True
+                step = _front_switch_step(path, m, z, cur, s_end)
+                if step is not None:
+                    m, z, cur = step
+                    prev, failed = None, True
+                    s = s_of(cur)
+                    ds = math.copysign(min(abs(s_end - s), FRONT_SWITCH_STEP), s_end - s)
+                    continue
             if abs(ds) < 1e-6:
                 if which == "beta" and ARCLENGTH_BETA and path.eps == 0.0:
                     # a stall of the exact beta leg: pseudo-arclength past it (a near-vertical
@@ -365,7 +377,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         prev = (interpolate(m, z, cur, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
         ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
-        failed = False
+        failed, switched = False, False
     return m, z, cur
 
 
@@ -485,6 +497,56 @@ def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
     )
     new = replace(cur, beta=pt.beta)
     return make_mesh(pt.x, new), pt.z, new
+
+
+#: a stalled beta step whose state has a full node right after a reformation with
+#: p - p_cav below this fraction of max |p - p_cav| tries that node cavitated
+FRONT_SWITCH_P = 1e-3
+#: the step in beta taken with the switched node (and the natural steps' restart)
+FRONT_SWITCH_STEP = 1e-4
+
+
+def _front_switch_step(path: _Path, m, z, cur: Params, target: float):
+    """At a stall of the beta leg: if the first full node after some reformation carries
+    p - p_cav < FRONT_SWITCH_P max|p - p_cav|, a step of FRONT_SWITCH_STEP toward the
+    target from the state with that node cavitated (p = p_cav, theta = h*/h, and the
+    midpoint before it theta = h*/h_m): (mesh, z, params) or None. Measured (numerics/NOTES.md):
+    at (0.0120, 0.689, 4.895, 6.079) the stall at beta = 3.36199 had that node's p at 5e-8
+    relative (it falls to 0 as beta grows: the zone must take the node) and the reformation
+    interval's m = -0.25; from the switched node steps of 1e-6 .. 1e-3 converge in 4-5
+    iterations where the plain guess does not in 25."""
+    p, th, H, mm, c = unpack(z)
+    cav = th < 1.0 - 1e-9
+    ends = np.flatnonzero(cav[:-1] & ~cav[1:])
+    if ends.size == 0:
+        return None
+    scale = max(float(np.abs(p - path.p_cav).max()), 1e-300)
+    j = int(ends[np.argmin(p[ends + 1])]) + 1
+    if not (p[j] - path.p_cav) / scale < FRONT_SWITCH_P or j + 1 >= p.size:
+        return None
+    b_new = cur.beta + math.copysign(
+        min(FRONT_SWITCH_STEP, abs(target - cur.beta)), target - cur.beta
+    )
+    pnew = replace(cur, beta=b_new)
+    mnew = make_mesh(m.x, pnew)
+    p2, th2, mm2 = p.copy(), th.copy(), mm.copy()
+    p2[j] = path.p_cav
+    h = p2[j] + mnew.g[j] - c
+    hm = 0.5 * (p2[j - 1] + p2[j]) + mnew.gm[j - 1] - c
+    if not (h > 0.0 and hm > 0.0):
+        return None
+    th2[j] = min(H[0] / h, 1.0)
+    mm2[j - 1] = min(H[0] / hm, 1.0)
+    stage = "cavitation continuation in beta"
+    try:
+        _, z1 = path.solve(mnew, pack(p2, th2, H, mm2, c), pnew, stage, step_tol=1e-7, max_iter=25)
+    except _BudgetSpent:
+        raise
+    except ConvergenceError as exc:
+        log.info("%s: front switch at x = %.6g failed (%s)", stage, m.x[j], exc.message)
+        return None
+    log.info("%s: front switch at x = %.6g, beta %.8g -> %.8g", stage, m.x[j], cur.beta, b_new)
+    return mnew, z1, pnew
 
 
 def _unsmooth(path: _Path, m, z, params: Params, stage: str, step_tol: float = 1e-9):

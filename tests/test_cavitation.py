@@ -401,3 +401,23 @@ def test_the_small_lam_beta_stall_is_diagnosed():
     # measured stalls 0.6181-0.6196 (the rounding of the linear algebra moves it)
     beta = float(re.search(r"stalled at beta = ([0-9.]+)", exc.value.message).group(1))
     assert 0.6 < beta < 0.64
+
+
+@pytest.mark.slow
+def test_a_reformation_front_crossing_a_node_does_not_stall_the_beta_leg():
+    # (lam, alpha, beta, phase) = (0.0120, 0.689, 4.895, 6.079) of the random-box sweep: the
+    # beta leg stalled at beta = 3.36199, where the first full node after the reformation at
+    # x = 0.358 reaches p = p_cav (its p fell from 4.4e-3 to 5e-8 max|p| while beta rose
+    # by 0.018: the zone must take that node); with that node carried as cavitated the leg
+    # passes (4-5 iterations per step, numerics/NOTES.md). The scene then fails in the
+    # refinement (not solved yet): what is tested is only that the leg no longer stalls there
+    with pytest.raises(n.ConvergenceError) as exc:
+        n.solve(
+            n.Params(
+                0.012023376435078816, 0.6893879741776056, 4.895243118156342, 6.079042935383881
+            ),
+            tol=1e-6,
+            model="cavitation",
+        )
+    assert exc.value.stage == "cavitation mesh refinement"
+    assert exc.value.params["beta"] == pytest.approx(4.895243118156342, rel=1e-12)
