@@ -32,7 +32,10 @@ interval whose left node is cavitated the midpoint row is instead
 and m_i is set by HS_i alone: in a zone F = 0 at every node, so theta h = h* node by node;
 on the reformation interval (left node cavitated, right full) m_i carries the sub-interval
 reformation point, and the rupture interval (left node full) keeps FBm_i, so a rupture gets
-the two conditions p = p_cav, p' = 0 as at the exit. The switch is the blend
+the two conditions p = p_cav, p' = 0 as at the exit. These rows do not make p continuous
+at a reformation (with m_i free, a cavity that runs past the true front and a pressure jump
+at its first full node satisfy them too): the solver moves such fronts upstream between
+Newton solves (``cavitation_solver.moved_fronts``). The switch is the blend
 
     MID_i = w_i g_i + (1 - w_i) FBm_i,   w_i = s_i = clip((1 - theta_i)/THETA_RAMP, 0, 1)
 

@@ -38,11 +38,12 @@ from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 
 __all__ = [
+    "FRONT_RATIO",
     "MASS_DEFECT_LIMIT",
-    "REFORMATION_JUMP_LIMIT",
     "CavitationSolution",
+    "front_ratios",
     "mass_defects",
-    "reformation_jumps",
+    "moved_fronts",
     "solve_cavitation",
 ]
 
@@ -148,6 +149,58 @@ def _P_scale(z):
     return max(float(np.abs(unpack(z)[0]).max()), 1e-12)
 
 
+#: A reformation front is moved (:func:`moved_fronts`) when the pressure at the first full
+#: node after a cavity exceeds FRONT_RATIO times what the film can build over the interval
+#: before it, (p_{i+1} - p_cav) > FRONT_RATIO d_i F_{i+1}; at most FRONT_MOVES_MAX moves per
+#: solve
+FRONT_RATIO = 1.5
+FRONT_MOVES_MAX = 8
+
+
+def front_ratios(m, z, params: Params, p_cav: float):
+    """Per reformation interval i (node i cavitated, node i + 1 full): its index and
+    R = (p_{i+1} - p_cav)/(d_i F_{i+1}), F = lam (h - h*)/h^3 the film's slope at node i + 1.
+
+    p is continuous at a reformation x_f (p = p_cav there) and rises like F in the film, so
+    a front inside interval i has R <~ 1. The discrete rows do not impose that continuity:
+    the reformation interval's midpoint liquid fraction m_i is set by its Hermite-Simpson
+    row alone, so a state whose cavity runs past the true front, with the missing film's
+    rise as a jump at node i + 1, satisfies every row (numerics/NOTES.md: R = 24.7 at
+    (lam, alpha, beta, phase) = (27.7, 0.56, 1.18, 1.91), the front 0.024 = 24 intervals
+    downstream of the zone reference's, c 3.9e-6 off; R = 2-5 at (5, 0.1, 1), (5, 0.1, 4))."""
+    p, th, H, _, c = unpack(z)
+    cav = th < 1.0 - 1e-9
+    ends = np.flatnonzero(cav[:-1] & ~cav[1:] & (p[:-1] - p_cav <= 0.0))
+    h = p[ends + 1] + m.g[ends + 1] - c
+    F = params.lam * (h - H[ends]) / h**3
+    with np.errstate(divide="ignore", invalid="ignore"):
+        R = np.where(F > 0.0, (p[ends + 1] - p_cav) / (m.d[ends] * F), np.inf)
+    return ends, R, F
+
+
+def moved_fronts(m, z, params: Params, p_cav: float):
+    """z with every reformation front whose ratio R (:func:`front_ratios`) exceeds
+    FRONT_RATIO moved upstream to its estimate x_f = x_{i+1} - (p_{i+1} - p_cav)/F_{i+1}:
+    the nodes in (x_f, x_{i+1}) and the midpoints of the intervals between them become full
+    film, theta = 1, p = p_cav + F_{i+1} (x - x_f) (the next Newton solve corrects p).
+    None when no front needs moving."""
+    ends, R, F = front_ratios(m, z, params, p_cav)
+    move = np.flatnonzero(np.isfinite(R) & (R > FRONT_RATIO))
+    if move.size == 0:
+        return None
+    p, th, H, mm, c = (a.copy() if isinstance(a, np.ndarray) else a for a in unpack(z))
+    for k in move:
+        e = ends[k]
+        x_f = m.x[e + 1] - (p[e + 1] - p_cav) / F[k]
+        j = e
+        while j >= 0 and m.x[j] > x_f and th[j] < 1.0:
+            p[j] = p_cav + F[k] * (m.x[j] - x_f)
+            th[j] = 1.0
+            mm[j] = 1.0
+            j -= 1
+    return pack(p, th, H, mm, c)
+
+
 class _Path:
     """Bookkeeping of one solve: iterations, accuracy, problem settings."""
 
@@ -202,16 +255,25 @@ class _Path:
 
     def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
         w = reformation_weights(z, k_w)
-        for _ in range(OUTER_MAX):
+        moves = 0
+        for _ in range(OUTER_MAX + FRONT_MOVES_MAX):
             prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, w)
             z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
             self.iterations += it
             w_next = reformation_weights(z, k_w)
             if np.abs(w_next - w).max() <= 1e-12:
-                return m, z
+                moved = moved_fronts(m, z, params, self.p_cav)
+                if moved is None:
+                    return m, z
+                moves += 1
+                if moves > FRONT_MOVES_MAX:
+                    break
+                z = moved
+                w_next = reformation_weights(z, k_w)
             w = w_next
         raise ConvergenceError(
-            f"the reformation rows' weights did not settle in {OUTER_MAX} outer iterations",
+            f"the reformation rows' weights and fronts did not settle in {OUTER_MAX} outer "
+            f"iterations and {FRONT_MOVES_MAX} front moves",
             iterations=self.iterations,
             params=params.to_dict(),
             stage=stage,
@@ -448,27 +510,6 @@ def _scalars(m, z, params, p_cav):
 MASS_DEFECT_LIMIT = 1e-3
 
 
-#: Largest pressure a returned solution may carry at the first full node after a cavitated
-#: zone, relative to max |p - p_cav|: p is continuous at a reformation (p = p_cav there), so
-#: that node's p - p_cav is O(spacing x p'). Measured (tol 1e-6): 1.5e-4, 2.5e-4, 1.4e-4 at
-#: (lam, alpha, beta) = (5, 0.1, 1), (5, 0.1, 4), (100, 0.1, 4) (the first two match the
-#: zone-shooting reference); 7.7e-2 at the two-zone state the default path reaches at
-#: (0.05, 0.1, 1), and p = 0.105 at (0.5, 0.1, 1) by another path: mesh-dependent states
-#: with a pressure jump across one interval of 1e-8-1e-6, whose midpoint liquid fraction m
-#: was 4e7 and 1e5 (2-3 at a true reformation); their c moved 3e-6 and 3e-4 between tol
-#: 1e-6 and 1e-8, far beyond their Richardson estimates (numerics/NOTES.md)
-REFORMATION_JUMP_LIMIT = 1e-2
-
-
-def reformation_jumps(p, theta, p_cav: float) -> tuple[float, ...]:
-    """Per reformation (a cavitated node followed by a full one), (p - p_cav) at the full
-    node over max |p - p_cav|: small at a true reformation, where p is continuous."""
-    cav = theta < 1.0 - 1e-9
-    ends = np.flatnonzero(cav[:-1] & ~cav[1:])
-    scale = max(float(np.abs(p - p_cav).max()), 1e-300)
-    return tuple(float((p[e + 1] - p_cav) / scale) for e in ends)
-
-
 def mass_defects(x, h, theta, h_star, zones) -> tuple[float, ...]:
     """Per cavitated zone, max |theta h / h* - 1| over its cavitated nodes: in a cavity p' = 0
     and the flux lam h theta - h^3 p' = lam h* is Couette, so theta h = h* (mass conservation)."""
@@ -516,9 +557,10 @@ def solve_cavitation(
     of the converged discrete solution does not conserve mass (:func:`mass_defects` above
     ``MASS_DEFECT_LIMIT``; a guard: the reformation rows make interior zones conserve mass,
     numerics/NOTES.md), and such an answer is not returned.
-    Raises ``ConvergenceError`` (stage "cavitation reformation") when the pressure at the
-    first full node after a zone exceeds ``REFORMATION_JUMP_LIMIT`` max|p - p_cav|
-    (:func:`reformation_jumps`; p is continuous at a reformation).
+    Raises ``ConvergenceError`` (stage "cavitation reformation") when a reformation front
+    is not where p is continuous (:func:`front_ratios` above ``FRONT_RATIO``; every exact
+    solve moves such fronts, :func:`moved_fronts`, so this guards a front that could not be
+    moved, e.g. one whose film slope F <= 0 after it).
     ``check_mass=False`` returns it anyway, for diagnosing the defect."""
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
@@ -598,13 +640,15 @@ def solve_cavitation(
             params=params.to_dict(),
             stage="cavitation mass conservation",
         )
-    jumps = reformation_jumps(p, th, p_cav)
-    if check_mass and jumps and max(jumps) > REFORMATION_JUMP_LIMIT:
+    ends, R, _ = front_ratios(m, z, params, p_cav)
+    if check_mass and R.size and not R.max() <= FRONT_RATIO:
+        k = int(np.argmax(R))
         raise ConvergenceError(
-            f"the pressure jumps by {max(jumps):.2g} max|p - p_cav| at a reformation point "
-            f"(> {REFORMATION_JUMP_LIMIT:g}: p is continuous there; a mesh-dependent "
-            "discrete state, numerics/NOTES.md)",
-            residual=max(jumps),
+            f"the pressure after the reformation at x = {m.x[ends[k] + 1]:.6g} is {R[k]:.3g} "
+            f"times what the film builds over the interval before it (> {FRONT_RATIO:g}: p is "
+            "continuous at a reformation; a discrete state whose cavity runs past its front, "
+            "numerics/NOTES.md)",
+            residual=float(R[k]),
             iterations=path.iterations,
             params=params.to_dict(),
             stage="cavitation reformation",

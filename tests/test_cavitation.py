@@ -287,25 +287,86 @@ def test_patterned_small_lam_solves_match_the_zone_shooting_reference(lam, beta,
     assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
 
 
-def test_reformation_jumps_closed_form():
+def test_front_ratio_and_front_move_closed_form():
     from softlube.numerics import cavitation_solver as cs
 
-    # p continuous at the reformation (0 at the zone's last node, small after it) against a
-    # jump to 0.5 max|p| at the first full node
-    theta = np.array([1.0, 1.0, 0.6, 0.5, 1.0, 1.0])
-    smooth = np.array([1.0, 0.2, 0.0, 0.0, 1e-4, 0.1])
-    jump = np.array([1.0, 0.2, 0.0, 0.0, 0.5, 0.6])
-    assert cs.reformation_jumps(smooth, theta, 0.0) == (pytest.approx(1e-4, rel=1e-12),)
-    assert cs.reformation_jumps(jump, theta, 0.0) == (pytest.approx(0.5, rel=1e-12),)
-    assert cs.reformation_jumps(smooth, np.ones(6), 0.0) == ()
+    # nodes 0-3 full, 4-6 cavitated, 7-10 full on a uniform mesh (d = 0.2), h = p + x^2 - c;
+    # the first full node after the cavity carries p_7, against the film's slope there
+    # F_7 = lam (h_7 - h*)/h_7^3: R = p_7/(d F_7), and a move puts the front at
+    # x_f = x_7 - p_7/F_7 with p = F_7 (x - x_f) on the cavity's nodes right of it
+    lam, c, H = 2.0, -1.0, 1.0
+    P = n.Params(lam, 0.1, 0.0)
+    x = np.linspace(-1.0, 1.0, 11)
+    mesh = make_mesh(x, P)
+    theta = np.array([1.0] * 4 + [0.9, 0.8, 0.7] + [1.0] * 4)
+
+    def state(p7):
+        p = np.array([0.3, 0.2, 0.1, 0.05, 0.0, 0.0, 0.0, p7, 0.3, 0.35, 0.4])
+        return cd.pack(p, theta, np.full(11, H), np.ones(10), c), p
+
+    for p7, moves in ((0.03, False), (0.2, True)):
+        z, p = state(p7)
+        h7 = p7 + 0.4**2 - c
+        F7 = lam * (h7 - H) / h7**3
+        ends, R, _ = cs.front_ratios(mesh, z, P, 0.0)
+        assert list(ends) == [6] and R[0] == pytest.approx(p7 / (0.2 * F7), rel=1e-12)
+        moved = cs.moved_fronts(mesh, z, P, 0.0)
+        if not moves:  # R = 0.66 <= FRONT_RATIO
+            assert moved is None
+            continue
+        x_f = 0.4 - p7 / F7  # -0.299: nodes 4, 5, 6 (x = -0.2, 0, 0.2) join the film
+        pm, thm, _, mm, cm = cd.unpack(moved)
+        assert np.all(thm == 1.0) and np.all(mm == 1.0) and cm == c
+        assert pm[4:7] == pytest.approx(F7 * (x[4:7] - x_f), rel=1e-12)
+        assert np.array_equal(pm[:4], p[:4]) and np.array_equal(pm[7:], p[7:])
+        assert cs.front_ratios(mesh, moved, P, 0.0)[0].size == 0
+
+
+# (lam, alpha, beta, phase) of a random-box point (benchmarks/box_sweep.py --random 300
+# --seed 42) and its zone-shooting reference: c, h*, mu, zones (its variants agree to 7e-14)
+FRONT_SCENE = n.Params(
+    27.735004456897233, 0.562507812644836, 1.1841432149082713, 1.9097747902627993
+)
+FRONT_REF = (-4.266807379652822, 5.388105297651098, 6.842724711089207, 2)
 
 
 @pytest.mark.slow
-def test_a_pressure_jump_at_a_reformation_is_refused():
-    # (0.05, 0.1, 1): the default path reaches a two-zone state whose groove zone (0.758,
-    # 0.819) reforms with a pressure jump of 7.7e-2 max|p| across one interval (the
-    # zone-shooting reference has one zone there; the state's c moves 3e-6 between tol
-    # 1e-6 and 1e-8, numerics/NOTES.md): refused, not returned
-    with pytest.raises(n.ConvergenceError, match="jumps by") as exc:
-        n.solve(n.Params(0.05, 0.1, 1.0), tol=1e-6, model="cavitation")
-    assert exc.value.stage == "cavitation reformation" and exc.value.residual > 1e-2
+@pytest.mark.parametrize(
+    ("P", "ref"),
+    [
+        (FRONT_SCENE, FRONT_REF),
+        # the zone-shooting reference (tests/cavitation_zone_reference.py, beta path 0 -> 1)
+        (n.Params(0.05, 0.1, 1.0), (0.665235587725, 0.0267864938478, 0.29078144242, 1)),
+    ],
+    ids=["lam27.7", "lam0.05"],
+)
+def test_reformation_fronts_sit_where_p_is_continuous(P, ref):
+    # Without the front moves both scenes reach discrete states whose interior cavity runs
+    # past the reference's front, with the missing film's pressure rise as a jump at the
+    # first full node: at lam 27.7 the front at 0.9384 against 0.9143 (R = 24.7), c 3.9e-6
+    # and h* 4.5e-6 off at tol 1e-6 and 1e-8 alike (estimates 1.3e-7, 1.8e-9); at lam 0.05 a
+    # groove cavity (0.758, 0.819) the reference does not have (refused by the old jump
+    # guard). With them (tol 1e-6): 2.6e-8, 2.8e-8, 1.9e-8 (estimate 3.5e-8), and 6.2e-10,
+    # 6.9e-9, 1.5e-8 (estimate 1.4e-7) in c, h*, mu
+    from softlube.numerics import cavitation_solver as cs
+
+    s = n.solve(P, tol=1e-6, model="cavitation")
+    c, h, mu, zones = ref
+    assert len(s.cavitated_zones) == zones
+    assert abs(s.c - c) / max(abs(c), h) < 1e-6
+    assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
+    mesh = make_mesh(s.x, s.params)
+    z = cd.pack(s.p, s.theta, np.full(s.x.size, s.h_star), np.ones(s.x.size - 1), s.c)
+    assert np.all(cs.front_ratios(mesh, z, s.params, 0.0)[1] <= cs.FRONT_RATIO)
+
+
+@pytest.mark.slow
+def test_a_front_that_is_not_moved_is_refused(monkeypatch):
+    # the guard behind the moves: with them disabled the lam 27.7 scene's state (R = 24.7)
+    # is refused with the diagnostics, not returned
+    from softlube.numerics import cavitation_solver as cs
+
+    monkeypatch.setattr(cs, "moved_fronts", lambda *a: None)
+    with pytest.raises(n.ConvergenceError, match="times what the film builds") as exc:
+        n.solve(FRONT_SCENE, tol=1e-6, model="cavitation")
+    assert exc.value.stage == "cavitation reformation" and exc.value.residual > cs.FRONT_RATIO
