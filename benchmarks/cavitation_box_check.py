@@ -31,7 +31,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-import cavitation_zone_reference as Z  # noqa: E402
+import cavitation_zone_reference as Z
 
 
 class _Timeout(Exception):
@@ -87,7 +87,9 @@ def check(res: dict, timeout: float) -> dict:
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("store", type=Path)
-    ap.add_argument("--out", type=Path, default=None, help="JSON lines (default STORE/zone_check.jsonl)")
+    ap.add_argument(
+        "--out", type=Path, default=None, help="JSON lines (default STORE/zone_check.jsonl)"
+    )
     ap.add_argument("--timeout", type=float, default=300.0)
     ap.add_argument("--lam-max", type=float, default=float("inf"))
     a = ap.parse_args(argv)
