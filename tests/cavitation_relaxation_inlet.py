@@ -1,6 +1,12 @@
-"""Why the relaxation reference misses the patterned cavitating answer: its inlet rows.
+"""Why the relaxation reference missed the patterned cavitating answer: its inlet rows.
 
     python tests/cavitation_relaxation_inlet.py [D0 ...]     (a measurement, not a test)
+
+A measurement of the relaxation as it was before 2026-12-18: its graded nodes
+(:func:`cavitation_relaxation_reference.fixed_nodes`) and its inlet value p_0 = 0. The
+relaxation now uses nodes that resolve the pattern everywhere
+(:func:`cavitation_relaxation_reference.relaxation_nodes`) and p_0 = lam/(3X^3), the fix
+this measurement pointed to; "the relaxation's nodes" below are the old ones.
 
 A hybrid of the two tests-side references at (lam, alpha, beta) = (5, 0.1, 1): the zone
 reference (tests/cavitation_zone_reference.py, exact film ODE and zones) with its inlet leg
