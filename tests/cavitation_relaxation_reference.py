@@ -91,10 +91,10 @@ def _g(x, P: n.Params):
 
 def _fb(a, b):
     """The Fischer-Burmeister function a + b - sqrt(a^2 + b^2) and its partials, evaluated
-    as 2ab/(a + b + r) where a + b > 0 (no cancellation: in a cavity, a = p/P_s -> 0
-    against b = 1 - theta ~ 1, the plain form leaves p ~ eps P_s, which the far balance
-    rows, K/dx ~ 1e11 at x = 30, turn into a residual of ~1e-9 that Newton cannot
-    remove)."""
+    as 2ab/(a + b + r) where a + b > 0: the same function without the cancellation of a
+    against b (in a cavity a = p/P_s -> 0 against b = 1 - theta ~ 1). Tried as the cure for
+    the stall at (5, 0.1, 1), d0 = 2e-3 (it was not: the line search's merit was, see
+    :func:`relax`); kept, as it is the same function."""
     r = np.sqrt(a * a + b * b)
     safe = np.where(r > 0, r, 1.0)
     s = a + b
@@ -291,9 +291,11 @@ def relax(
     far: float = 5.0,
     log=None,
 ):
-    """Relax to a steady state; returns a dict with c, h_star, mu, the fluxes' spread, the
-    largest complementarity violations, the steps taken, the nodes and the state (x, p,
-    theta) for a ``start``. RuntimeError when max_steps are not enough.
+    """Relax to a steady state; returns a dict with c, h_star, mu, the fluxes' spread
+    (max - min)/(lam h*), the largest |theta h/h* - 1| in the cavities, the cavities (first
+    and last cavitated node), the steps and Newton iterations taken, the nodes and the
+    state (x, p, theta) for a ``start``. ConvergenceError (stage "relaxation", the worst
+    steady row named) when max_steps are not enough.
 
     Nodes: :func:`relaxation_nodes` with spacing up to ``far`` d0, which must be
     <= 2 alpha/10 when the pattern is on (ValueError otherwise).
@@ -301,6 +303,8 @@ def relax(
     new nodes; otherwise the smooth beta = 0 Newton solution, lifted by |beta|/2.
     ``log``: called after every step with (step, tau, max |steady residual|, accepted,
     max |step residual|)."""
+    if start is not None and start["params"] != params:
+        raise ValueError(f"start: a relaxed state of {params}, got one of {start['params']}")
     if params.beta != 0.0 and far * d0 > 0.2 * params.alpha * (1 + 1e-12):
         raise ValueError(
             f"d0 = {d0:g}: the far spacing far*d0 = {far * d0:g} must resolve the pattern "
@@ -392,10 +396,14 @@ def relax(
             else ("load", None)
         )
         where = "" if node is None else f" at x = {x[node]:.6g}"
-        raise RuntimeError(
+        raise n.ConvergenceError(
             f"relaxation did not reach a steady state in {max_steps} steps: worst steady row "
             f"{kind}{where}, |r| = {abs(r_ss[k]):.3g} against tol {tol:g} + rounding "
-            f"{S.rounding(z)[k]:.3g}; last tau {tau:.3g}"
+            f"{S.rounding(z)[k]:.3g}; last tau {tau:.3g}",
+            residual=float(np.abs(r_ss).max()),
+            iterations=newton_its,
+            params={"lam": params.lam, "alpha": params.alpha, "beta": params.beta, "d0": d0},
+            stage="relaxation",
         )
     p, th, c = S.split(z)
     h, _, _, _, q = S.fluxes(z)
@@ -423,6 +431,7 @@ def relax(
         "newton_its": newton_its,
         "refused": refused,
         "nodes": N,
+        "params": params,
         "x": x,
         "p": p.copy(),
         "theta": th.copy(),

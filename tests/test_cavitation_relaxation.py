@@ -80,3 +80,8 @@ def test_newton_matches_the_relaxed_elrod_adams_steady_state(P):
 def test_relaxation_refuses_a_spacing_that_does_not_resolve_the_pattern():
     with pytest.raises(ValueError, match="d0"):
         relax(n.Params(5.0, 0.1, 1.0), d0=8e-3)
+
+
+def test_relaxation_refuses_a_start_from_another_scene():
+    with pytest.raises(ValueError, match="start"):
+        relax(n.Params(5.0, 0.1, 1.0), d0=4e-3, start={"params": n.Params(5.0, 0.1, 0.0)})
