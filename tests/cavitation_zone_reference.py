@@ -78,8 +78,10 @@ agree to 1.9e-10 .. 2.8e-8 (lam = 1e4: 4.7e-9, 3.9e-9, 2.4e-9), within Newton's 
 Large lam against the exact Swift-Stieber limit with its O(Lambda0) correction: remainders
 1.26e-4, 1.29e-7, 1.29e-10 at lam = 1e2, 1e3, 1e4 (the predicted lam^-3). (5, 0.1, 1): the
 model (main at 3f2a364, tol 1e-6, 19 s) is 2.8e-7, 1.9e-7, 1.3e-7 off in c, h*, mu (its
-estimate 4.1e-7); the relaxation (c = -0.7431 .. -0.7475) is 2.5-3.1% off: its graded inlet
-rows alone reproduce that (tests/cavitation_relaxation_inlet.py). Leg amplification
+estimate 4.1e-7); the relaxation as it then was (graded far nodes, p_0 = 0; c = -0.7431 ..
+-0.7475) was 2.5-3.1% off: its graded inlet rows alone reproduce that
+(tests/cavitation_relaxation_inlet.py); on its present nodes it converges at first order to
+this reference (tests/test_cavitation_relaxation.py). Leg amplification
 (largest growth of a perturbation of p along any integrated leg): 1.0-1.02 at lam = 5,
 1.9 at (0.5, 0.1, 1), 9.7 at (0.05, 0.1, 1), 12 at (0.001, 0.1, 0); one-sided backward
 shooting through the whole inlet would have faced 1.2, 3.0, 12.5 and 21: the meniscus
