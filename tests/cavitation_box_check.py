@@ -1,11 +1,11 @@
 """Check a cavitation sweep's answers against the independent zone-shooting reference.
 
-    python benchmarks/cavitation_box_check.py STORE [--out FILE.jsonl] [--timeout 300]
-                                              [--lam-max L]
+    python tests/cavitation_box_check.py STORE [--out FILE.jsonl] [--timeout 300]
+                                         [--lam-max L]       (a measurement, not a test)
 
 STORE is a ``softlube.sweep`` store written by ``benchmarks/box_sweep.py --model
 cavitation``. For every point that converged there, the zone reference
-(tests/cavitation_zone_reference.py: mesh-free shooting through the Elrod-Adams zones, which
+(cavitation_zone_reference.py beside this script: mesh-free shooting through the Elrod-Adams zones, which
 shares no code with the solver) is started at the answer's (c, h*): first its two residuals
 at that (c, h*) (inlet match, load - 4/3), then its Newton (``solve_zones``) to 1e-12. Per
 point it records both, the relative differences of c (relative to max(|c|, h*), as the
@@ -25,11 +25,8 @@ from __future__ import annotations
 import argparse
 import json
 import signal
-import sys
 import time
 from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 import cavitation_zone_reference as Z
 
