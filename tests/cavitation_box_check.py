@@ -1,7 +1,7 @@
 """Check a cavitation sweep's answers against the independent zone-shooting reference.
 
     python tests/cavitation_box_check.py STORE [--out FILE.jsonl] [--timeout 300]
-                                         [--lam-max L]       (a measurement, not a test)
+                                         [--lam-max L] [--shard K N]   (a measurement, not a test)
 
 STORE is a ``softlube.sweep`` store written by ``benchmarks/box_sweep.py --model
 cavitation``. For every point that converged there, the zone reference
@@ -15,7 +15,9 @@ residual is large, or from which the reference converges elsewhere, is not one.
 
 One JSON line per point is appended to --out as soon as it is done, so an interrupted run
 resumes (points already in --out are skipped). A point whose reference solve runs past
---timeout seconds is recorded as "timeout". --lam-max checks only points with lam <= L.
+--timeout seconds is recorded as "timeout". --lam-max checks only points with lam <= L;
+--shard K N only the points whose place in the store's sorted listing is K mod N (N
+processes, each with its own --out, share the work).
 Prints a summary: how many points agree within their own error estimate, within 1e-6, and
 which do not.
 """
@@ -89,7 +91,9 @@ def main(argv=None):
     )
     ap.add_argument("--timeout", type=float, default=300.0)
     ap.add_argument("--lam-max", type=float, default=float("inf"))
+    ap.add_argument("--shard", type=int, nargs=2, default=(0, 1), metavar=("K", "N"))
     a = ap.parse_args(argv)
+    k_shard, n_shard = a.shard
     out = a.out or a.store / "zone_check.jsonl"
     done = {}
     if out.exists():
@@ -97,8 +101,8 @@ def main(argv=None):
             if line.strip():
                 r = json.loads(line)
                 done[r["key"]] = r
-    for key, res in points(a.store):
-        if key in done or res["lam"] > a.lam_max:
+    for i, (key, res) in enumerate(points(a.store)):
+        if key in done or res["lam"] > a.lam_max or i % n_shard != k_shard:
             continue
         row = {"key": key, **check(res, a.timeout)}
         with out.open("a") as f:
@@ -111,7 +115,7 @@ def main(argv=None):
             f"{row.get('ref_cavities', '-')} ({row['wall_s']:.1f} s)",
             flush=True,
         )
-    rows = [r for r in done.values() if r["lam"] <= a.lam_max]
+    rows = [r for r in done.values() if r["lam"] <= a.lam_max]  # this --out's points
     ok = [r for r in rows if r["status"] == "ok"]
     within_est = [r for r in ok if r["diff"] <= max(r["error_estimate"], 1e-10)]
     within_1e6 = [r for r in ok if r["diff"] <= 1e-6]
