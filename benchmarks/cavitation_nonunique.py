@@ -1,9 +1,9 @@
 """The cavitation model where full Sommerfeld has no unique steady state.
 
-    python benchmarks/cavitation_nonunique.py
+    python benchmarks/cavitation_nonunique.py [--lam0 100 400]
 
-At the two random-box points where the full-Sommerfeld solver raises
-NonUniqueSolutionError (last_stop.md, issue 2) and at (lam, alpha, beta) = (0.01, 0.5, 2),
+At the three random-box points where the full-Sommerfeld solver raises
+NonUniqueSolutionError (issue 2's two, and the 300-point sample's (seed 42) second) and at (lam, alpha, beta) = (0.01, 0.5, 2),
 where two isolated full-Sommerfeld states were found (shooting c = 0.84322, newton
 c = 1.04082), solve model="cavitation" along two different paths (the default start
 lam0 = 100 and lam0 = 400, i.e. a different continuation in lam) and print c, h*, mu, the
@@ -14,6 +14,8 @@ say the cavitating state is isolated there.
 """
 
 from __future__ import annotations
+
+import argparse
 
 import numpy as np
 import scipy.sparse as sps
@@ -34,6 +36,7 @@ def _index(count: int, seed: int, lam: float) -> int:
 POINTS = (
     random_box(40, 42)[_index(40, 42, 0.009588344357930809)],  # the issue-2 point
     random_box(200, 11)[_index(200, 11, 0.01188609195288267)],  # the second one
+    random_box(300, 42)[_index(300, 42, 0.0014540959888245304)],  # the seed-42 sample's other
     n.Params(0.01, 0.5, 2.0, 0.0),
 )
 
@@ -53,9 +56,12 @@ def singular_values(sol):
     return sorted(1.0 / s), float(smax)
 
 
-def main():
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--lam0", type=float, nargs="+", default=[100.0, 400.0], help="start speeds")
+    a = ap.parse_args(argv)
     for params in POINTS:
-        for lam0 in (100.0, 400.0):
+        for lam0 in a.lam0:
             cs.LAM_RIGID = lam0
             try:
                 s = n.solve(params, tol=1e-6, model="cavitation")
