@@ -33,7 +33,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .adaptation import pattern_spacing
-from .cavitation import cavity_indicator, check_p_cav, right_tails
+from .cavitation import cavity_indicator, check_p_cav, flux, right_tails
 from .cavitation_arclength import ArcPoint, arclength_beta, resolve_at_c, tangent
 from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
@@ -181,7 +181,7 @@ def front_ratios(m, z, params: Params, p_cav: float):
     cav = th < 1.0 - 1e-9
     ends = np.flatnonzero(cav[:-1] & ~cav[1:] & (p[:-1] - p_cav <= 0.0))
     h = p[ends + 1] + m.g[ends + 1] - c
-    F = params.lam * (h - H[ends]) / h**3
+    F = flux(h, 1.0, H[ends], params.lam)[0]
     with np.errstate(divide="ignore", invalid="ignore"):
         R = np.where(F > 0.0, (p[ends + 1] - p_cav) / (m.d[ends] * F), np.inf)
     return ends, R, F
@@ -221,15 +221,19 @@ class _Path:
         #: along the path the plain midpoint rows follow zones that are born and move
         self.cavity_weight = 0.0
 
-    def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
+    def check_budget(self, nodes: int, params: Params, stage: str):
+        """Raise _BudgetSpent once ITERATION_BUDGET Newton iterations are spent."""
         if self.iterations >= ITERATION_BUDGET:
             raise _BudgetSpent(
                 f"the cavitating solve's budget of {ITERATION_BUDGET} Newton iterations is "
-                f"spent ({m.x.size} nodes)",
+                f"spent ({nodes} nodes)",
                 iterations=self.iterations,
                 params=params.to_dict(),
                 stage=stage,
             )
+
+    def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
+        self.check_budget(m.x.size, params, stage)
         c = unpack(z)[4]
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
         k_w = self.cavity_weight if self.eps <= EPS_CAVITY_ROWS else 0.0
@@ -288,10 +292,12 @@ class _Path:
             stage=stage,
         )
 
-    def remesh(self, m, z, params, stage, kappa=None, step_tol=1e-9):
+    def path_nodes(self, m, z, params, kappa=None) -> np.ndarray:
+        """The continuation path's mesh rule: nodes adapted to z for kappa (default the
+        path's), on the half-width of z's c, spacing >= PATH_SPACING_FLOOR of the pattern's."""
         X = _half_width(unpack(z)[4], params.beta, self.x_hat)
         floor = PATH_SPACING_FLOOR * pattern_spacing(params, self.settings.n_pattern)
-        x_new = adapted_nodes(
+        return adapted_nodes(
             m,
             z,
             params,
@@ -300,7 +306,9 @@ class _Path:
             self.settings,
             d_min=floor if math.isfinite(floor) else 0.0,
         )
-        m2, z2 = interpolate(m, z, params, x_new)
+
+    def remesh(self, m, z, params, stage, kappa=None, step_tol=1e-9):
+        m2, z2 = interpolate(m, z, params, self.path_nodes(m, z, params, kappa))
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
 
 
@@ -512,14 +520,7 @@ def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
 
     def count(it):
         path.iterations += it
-        if path.iterations >= ITERATION_BUDGET:
-            raise _BudgetSpent(
-                f"the cavitating solve's budget of {ITERATION_BUDGET} Newton iterations is "
-                f"spent ({m.x.size} nodes)",
-                iterations=path.iterations,
-                params=cur.to_dict(),
-                stage=stage,
-            )
+        path.check_budget(m.x.size, cur, stage)
 
     def weights_of(zz):
         return reformation_weights(zz, path.cavity_weight)
@@ -529,10 +530,7 @@ def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
         # fixed c (beta free; the branch can be vertical in beta)
         q = replace(cur, beta=pt.beta)
         mq = make_mesh(pt.x, q)
-        X = _half_width(pt.z[-1], q.beta, path.x_hat)
-        floor = PATH_SPACING_FLOOR * pattern_spacing(q, path.settings.n_pattern)
-        d_min = floor if math.isfinite(floor) else 0.0
-        x_new = adapted_nodes(mq, pt.z, q, path.kappa, X, path.settings, d_min=d_min)
+        x_new = path.path_nodes(mq, pt.z, q)
         m2, z2 = interpolate(mq, pt.z, q, x_new)
         if not min_film(m2, z2, q.lam) > 0.0:
             m2, z2 = interpolate(mq, pt.z, q, x_new, film_linear=True)
