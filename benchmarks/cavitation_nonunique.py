@@ -9,8 +9,10 @@ c = 1.04082), solve model="cavitation" along two different paths (the default st
 lam0 = 100 and lam0 = 400, i.e. a different continuation in lam) and print c, h*, mu, the
 cavitated zones and the smallest two singular values of the exact (eps = 0) generalised
 Jacobian at the solution against the largest one (ARPACK on its sparse LU, as
-``numerics.non_unique``). Two paths agreeing to tol and a sigma_min well above rounding
-say the cavitating state is isolated there.
+``numerics.non_unique``). Two paths agreeing to tol say the cavitating state is isolated
+there. The unscaled sigma_min alone does not: it is 1e-15 .. 1e-12 at well-posed answers too
+(6.5e-15 at (lam, alpha, beta) = (1e-3, 0.1, 0.3), 2.9e-13 at (0.05, 0.1, 1); the far-field
+rows' scaling sets it, numerics/NOTES.md), so read it against a well-posed neighbour's.
 """
 
 from __future__ import annotations
