@@ -14,12 +14,16 @@ so the indicator concentrates nodes there (the spacing settles at ~kappa^5/|jump
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+import scipy.sparse as sps
 
 from . import adaptation as meshing
+from .cavitation import cavity_indicator
 from .cavitation_discretisation import (
+    CavJacobian,
     interval_state,
     min_film,
     pack,
@@ -34,7 +38,9 @@ from .newton import newton as damped_newton
 from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
 
-__all__ = ["CavProblem", "adapted_nodes", "interpolate", "newton"]
+__all__ = ["CavProblem", "adapted_nodes", "corner_branches", "interpolate", "newton"]
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -94,6 +100,9 @@ class CavSystem:
 
     mesh: Mesh
     prob: CavProblem
+    #: the corner rule of :meth:`solve` on (the target's refinement; the continuation path
+    #: keeps the plain semismooth steps)
+    corners: bool = False
     #: max-norm of the residual last evaluated (Newton evaluates the current iterate last
     #: before it measures the step)
     last: dict = field(default_factory=dict, compare=False, repr=False)
@@ -105,14 +114,30 @@ class CavSystem:
     def residual(self, z, jacobian=True):
         r, J = self.prob.residual(self.mesh, z, jacobian)
         self.last["r"] = float(np.abs(r).max())
-        return r, J
+        return r, (None if J is None else _Linearisation(J, z))
 
     def admissible(self, z) -> bool:
         return bool(min_film(self.mesh, z, self.prob.params.lam) > 0.0)
 
-    @staticmethod
-    def solve(J, rhs):
-        return solve_linear(J, rhs)
+    def solve(self, lin, rhs):
+        """The Newton step J dz = rhs; at the exact rows (eps = 0) re-solved with the
+        corner rows of :func:`corner_branches` on their branch when there are any (with
+        ``corners`` on only)."""
+        dz = solve_linear(lin.J, rhs)
+        if self.prob.eps > 0.0 or not self.corners:
+            return dz
+        fix = corner_branches(self.mesh, self.prob, lin.z, dz)
+        if fix is None:
+            return dz
+        rows, A_rows, b_rows, rhs_rows = fix
+        keep = np.ones(rhs.size - 1)
+        keep[rows] = 0.0
+        A = (sps.diags(keep) @ lin.J.A + A_rows).tocsc()
+        b = lin.J.b * keep + b_rows
+        rhs2 = rhs.copy()
+        rhs2[rows] = rhs_rows
+        log.debug("semismooth step: %d Fischer-Burmeister corner rows on a branch", rows.size)
+        return solve_linear(CavJacobian(A=A, b=b, l=lin.J.l, d=lin.J.d), rhs2)
 
     def step_size(self, dz, z) -> float:
         """The scaled step; 0 once the residual is at the rounding floor (RESIDUAL_FLOOR
@@ -122,6 +147,92 @@ class CavSystem:
         if self.last.get("r", np.inf) <= RESIDUAL_FLOOR * max(1.0, self.prob.P_s):
             return 0.0
         return _scaled_step(dz, z)
+
+
+@dataclass(frozen=True)
+class _Linearisation:
+    """The Jacobian J at the state z (the corner rule of :meth:`CavSystem.solve` reads z)."""
+
+    J: CavJacobian
+    z: np.ndarray
+
+
+#: a midpoint's Fischer-Burmeister arguments (a, b) = ((p_m - p_cav)/P_s, 1 - m) are at the
+#: corner when r = |(a, b)| < CORNER_RADIUS and the Newton step moves them by more than r
+CORNER_RADIUS = 1e-6
+
+
+def corner_branches(mesh: Mesh, prob: CavProblem, z: np.ndarray, dz: np.ndarray):
+    """The exact midpoint rows phi(a, b) = a + b - sqrt(a^2 + b^2) = 0, a = (p_m - p_cav)/P_s,
+    b = 1 - m (w_i = 0: the plain Fischer-Burmeister row), whose linearisation the Newton
+    step dz leaves: r = |(a, b)| < CORNER_RADIUS and |(da, db)| > r. phi is positively
+    homogeneous of degree 1 with its kink at the corner a = b = 0, so its linearisation at z
+    holds over a distance ~r only; a step that needs to
+    go further (the solution on the other branch, far from the corner) was cut by the line
+    search to ~r per iteration: the midpoint of an exit rupture interval at lam = 3572 ..
+    8945 sat at (a, b) ~ (1e-9, 1e-9) while the solution had (0, 3.4e-5), and the iterates
+    crept along the kink (t ~ 2e-4, residual 1e-9 for 60 iterations, numerics/NOTES.md).
+    Each such row is put on the branch of the smaller of its predicted arguments, as in
+    Newton on min(a, b) = 0 (primal-dual active set): a = 0 (cavitated, p_m = p_cav) if
+    a + da < b + db, else b = 0 (full film, m = 1); the row then reads a + a'(z) dz = 0 or
+    b + b'(z) dz = 0. Returns (rows, their sparse core
+    rows, border entries, right-hand sides) or None when no row is at a corner."""
+    lam = prob.params.lam
+    _, th, _, m, _ = unpack(z)
+    v = interval_state(mesh, z, lam)
+    d = mesh.d
+    a, b = (v["pm"] - prob.p_cav) / prob.P_s, 1.0 - m
+    if np.isscalar(prob.cavity_weight):
+        s = cavity_indicator(th)[0]
+        w = prob.cavity_weight * s[:-1] * (1.0 - s[1:])
+    else:
+        w = np.asarray(prob.cavity_weight)
+    dp, dth, dH, dm, dc = unpack(dz)
+    # partials of p_m = (p_i + p_j)/2 + d (F_i - F_j)/8 (columns p_i, theta_i, h*_i, p_j,
+    # theta_j of z) and of c, as in cavitation_discretisation
+    cols = {
+        0: 0.5 + d * v["FLh"] / 8.0,
+        1: d * v["FLt"] / 8.0,
+        2: d * (v["FLH"] - v["FRH"]) / 8.0,
+        4: 0.5 - d * v["FRh"] / 8.0,
+        5: -d * v["FRt"] / 8.0,
+    }
+    pm_c = d * (v["FRh"] - v["FLh"]) / 8.0
+    step = (
+        (cols[0] * dp[:-1] + cols[1] * dth[:-1] + cols[2] * dH[:-1] + cols[4] * dp[1:])
+        + cols[5] * dth[1:]
+        + pm_c * dc
+    )
+    da, db = step / prob.P_s, -dm
+    rad = np.hypot(a, b)
+    hit = np.flatnonzero((rad < CORNER_RADIUS) & (np.hypot(da, db) > rad) & (w == 0.0))
+    if hit.size == 0:
+        return None
+    cav = (a + da)[hit] < (b + db)[hit]
+    log.debug(
+        "corner rows at x = %s: |(a, b)| = %s, step %s, on a = 0: %s",
+        mesh.xm[hit],
+        rad[hit],
+        np.hypot(da, db)[hit],
+        cav,
+    )
+    rows = 3 + 4 * hit
+    n_core = z.size - 1
+    ri, ci, vi = [], [], []
+    for k, val in cols.items():  # a = 0: the partials of (p_m - p_cav)/P_s
+        ri.append(rows[cav])
+        ci.append(4 * hit[cav] + k)
+        vi.append(val[hit[cav]] / prob.P_s)
+    ri.append(rows[~cav])  # b = 0: the partial of 1 - m
+    ci.append(4 * hit[~cav] + 3)
+    vi.append(-np.ones(int((~cav).sum())))
+    A_rows = sps.csc_matrix(
+        (np.concatenate(vi), (np.concatenate(ri), np.concatenate(ci))), shape=(n_core, n_core)
+    )
+    b_rows = np.zeros(n_core)
+    b_rows[rows[cav]] = pm_c[hit[cav]] / prob.P_s
+    rhs_rows = np.where(cav, -a[hit], -b[hit])
+    return rows, A_rows, b_rows, rhs_rows
 
 
 #: the semismooth iteration's line search: a weaker sufficient decrease and deeper cuts
@@ -140,11 +251,13 @@ def newton(
     step_tol: float = 1e-11,
     max_iter: int = 40,
     stage: str = "newton",
+    corners: bool = False,
 ):
     """Semismooth Newton: the generic damped Newton (:func:`.newton.newton`) on
-    :class:`CavSystem`; returns (z, iterations). ConvergenceError on failure."""
+    :class:`CavSystem` (``corners``: its corner rule on); returns (z, iterations).
+    ConvergenceError on failure."""
     res = damped_newton(
-        CavSystem(mesh, prob),
+        CavSystem(mesh, prob, corners),
         z0,
         step_tol=step_tol,
         max_iter=max_iter,

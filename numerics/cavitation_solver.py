@@ -220,6 +220,9 @@ class _Path:
         #: weight of the cavity rows (cavitation_discretisation): 1 at the target only;
         #: along the path the plain midpoint rows follow zones that are born and move
         self.cavity_weight = 0.0
+        #: the Fischer-Burmeister corner rule (cavitation_newton.corner_branches): on for
+        #: the target's refinement only
+        self.corners = False
 
     def check_budget(self, nodes: int, params: Params, stage: str):
         """Raise _BudgetSpent once ITERATION_BUDGET Newton iterations are spent."""
@@ -262,7 +265,9 @@ class _Path:
     def _plain(self, m, z, params, stage, step_tol, max_iter, x_s):
         """One Newton solve with the plain midpoint rows (no reformation rows)."""
         prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
-        z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
+        z, it = newton(
+            m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage, corners=self.corners
+        )
         self.iterations += it
         return z
 
@@ -271,7 +276,9 @@ class _Path:
         moves = 0
         for _ in range(OUTER_MAX + FRONT_MOVES_MAX):
             prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, w)
-            z, it = newton(m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage)
+            z, it = newton(
+                m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage, corners=self.corners
+            )
             self.iterations += it
             w_next = reformation_weights(z, k_w)
             if np.abs(w_next - w).max() <= 1e-12:
@@ -805,6 +812,9 @@ def solve_cavitation(
     m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
     kappa = (2880.0 * tol / 2000.0) ** 0.2
     step_tol = min(1e-11, 1e-3 * tol)
+    # the refinement's exact solves start from carried states whose rupture midpoints can sit
+    # on the Fischer-Burmeister corner (numerics/NOTES.md, the large-lam stalls)
+    path.corners = True
     err = math.inf
     for _ in range(max_refinements):
         m, z = _remesh_exact(path, m, z, params, "cavitation mesh refinement", kappa, step_tol)

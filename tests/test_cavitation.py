@@ -372,6 +372,90 @@ def test_a_front_that_is_not_moved_is_refused(monkeypatch):
     assert exc.value.stage == "cavitation reformation" and exc.value.residual > cs.FRONT_RATIO
 
 
+def test_corner_rows_are_solved_on_their_branch(monkeypatch):
+    # cavitation_newton.corner_branches: an exact midpoint row phi(a, b) = 0 whose Newton
+    # step moves (a, b) by more than its distance r from the kink a = b = 0 (r below
+    # CORNER_RADIUS) is re-solved on one branch, a = 0 (p_m = p_cav) if the step's point has
+    # a + da < b + db, else b = 0 (m = 1). With CORNER_RADIUS = inf on a generic state
+    # (pairs away from (0, 0), so at the solver's 1e-6 no row is at a corner) many rows
+    # qualify; checked against central differences of p_m along the step, not the code's
+    # partials: which rows and branches, each branch equation to first order, and the
+    # other rows' linearisation J dz = -r
+    from softlube.numerics import cavitation_newton as cn
+
+    P = n.Params(2.0, 0.3, 0.4, 0.2)
+    rng = np.random.default_rng(1)
+    x = np.sort(np.concatenate([[-20, 20], rng.uniform(-20, 20, 30)]))
+    m = make_mesh(x, P)
+    z = cd.pack(
+        0.5 * np.exp(-(x**2)) + 0.1 * rng.standard_normal(x.size),
+        1 - 0.3 * rng.random(x.size),
+        np.full(x.size, 0.8),
+        1 - 0.3 * rng.random(x.size - 1),
+        0.3,
+    )
+    prob = cn.CavProblem(P, 0.0, 0.7, cavity_weight=0.0)
+    system = cn.CavSystem(m, prob, corners=True)
+    r, lin = system.residual(z)
+    dz0 = cd.solve_linear(lin.J, -r)
+    assert cn.corner_branches(m, prob, z, dz0) is None
+
+    def ab(zz):
+        return cd.interval_state(m, zz, P.lam)["pm"] / 0.7, 1 - cd.unpack(zz)[3]
+
+    def along(dz, e=1e-7):  # (a, b) and their derivatives along dz, by central differences
+        (ap, bp), (am, bm) = ab(z + e * dz), ab(z - e * dz)
+        return (ap - am) / (2 * e), (bp - bm) / (2 * e)
+
+    a, b = ab(z)
+    da, db = along(dz0)
+    hit = np.flatnonzero(np.hypot(da, db) > np.hypot(a, b))
+    cav = a[hit] + da[hit] < b[hit] + db[hit]
+    assert cav.any() and (~cav).any()
+    monkeypatch.setattr(cn, "CORNER_RADIUS", np.inf)
+    rows = cn.corner_branches(m, prob, z, dz0)[0]
+    assert np.array_equal(rows, 3 + 4 * hit)
+    dz = system.solve(lin, -r)
+    da = along(dz)[0]
+    # central differences at e = 1e-7: truncation ~5e-9 on the largest step (5.5e-7 at
+    # e = 1e-6), rounding ~1e-9
+    assert np.abs(a[hit[cav]] + da[hit[cav]]).max() < 1e-7
+    dm = cd.unpack(dz)[3]  # b = 1 - m is linear: m + dm = 1 (to the LU solve's rounding)
+    assert np.abs(b[hit[~cav]] - dm[hit[~cav]]).max() < 1e-12
+    J = lin.J
+    lin_r = np.append(J.A @ dz[:-1] + J.b * dz[-1], J.l @ dz[:-1] + J.d * dz[-1]) + r
+    other = np.setdiff1d(np.arange(z.size), rows)
+    assert np.abs(lin_r[other]).max() < 1e-10 * np.abs(r).max()
+
+
+# a random-box point (benchmarks/box_sweep.py --random 300 --seed 42) whose refinement
+# stalled at a Fischer-Burmeister corner, and its zone-shooting reference
+# (tests/cavitation_zone_reference.py from the solver's (c, h*); variants agree to 1.7e-13)
+CORNER_SCENE = n.Params(
+    3571.842032509957, 0.44914595645477823, -2.333603544451803, 4.584750523620625
+)
+CORNER_REF = (-546.388417743, 669.751462604, 78.2048667639)
+
+
+@pytest.mark.slow
+def test_a_rupture_midpoint_at_the_corner_converges(monkeypatch):
+    # without the corner rule (CORNER_RADIUS = 0) the Richardson coarse mesh's exact solve
+    # creeps along the kink of the exit rupture interval's midpoint row and raises (20 s);
+    # with it the scene converges (6 s) to 1.2e-8, 1.1e-8, 9.4e-9 of the reference in c, h*,
+    # mu (estimate 4.6e-8)
+    from softlube.numerics import cavitation_newton as cn
+
+    with monkeypatch.context() as mp:
+        mp.setattr(cn, "CORNER_RADIUS", 0.0)
+        with pytest.raises(n.ConvergenceError, match="no convergence in 60 Newton"):
+            n.solve(CORNER_SCENE, tol=1e-6, model="cavitation")
+    s = n.solve(CORNER_SCENE, tol=1e-6, model="cavitation")
+    c, h, mu = CORNER_REF
+    assert abs(s.c - c) / max(abs(c), h) < 1e-6
+    assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
+    assert s.error_estimate <= 0.5e-6
+
+
 def test_arclength_step_solves_the_extended_system():
     # pseudo-arclength in beta (cavitation_arclength): dr/dbeta against a central difference
     # at another step, the block elimination against a dense solve of
