@@ -39,7 +39,7 @@ from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
 from .errors import ConvergenceError
 from .far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
-from .full_sommerfeld import surface_slope
+from .full_sommerfeld import surface, surface_slope
 from .mesh import make_mesh
 from .params import Params
 from .settings import DEFAULT_SETTINGS, SolverSettings
@@ -643,9 +643,19 @@ def _exact_on(path: _Path, m, z, params: Params, stage: str, step_tol: float):
         return _unsmooth(path, m, z, params, stage, step_tol=step_tol)
 
 
-def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, step_tol: float):
+def _remesh_exact(
+    path: _Path,
+    m,
+    z,
+    params: Params,
+    stage: str,
+    kappa: float,
+    step_tol: float,
+    d_min: float = 0.0,
+):
+    """z carried to the nodes adapted for kappa (spacing >= d_min) and solved exactly there."""
     X = _half_width(unpack(z)[4], params.beta, path.x_hat)
-    x_new = adapted_nodes(m, z, params, kappa, X, path.settings)
+    x_new = adapted_nodes(m, z, params, kappa, X, path.settings, d_min=d_min)
     m2, z2 = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav)
     if not min_film(m2, z2, params.lam) > 0.0:
         # the carried state closes the film where the mesh resolves p but not p' (lam =
@@ -658,6 +668,87 @@ def _remesh_exact(path: _Path, m, z, params: Params, stage: str, kappa: float, s
         log.info("%s: carried without the regimes", stage)
         m2, z2 = interpolate(m, z, params, x_new, film_linear=True)
     return _exact_on(path, m2, z2, params, stage, step_tol)
+
+
+#: before the target's refinement the continuation path's spacing floor
+#: (PATH_SPACING_FLOOR) is lowered in FLOOR_STEPS exact re-solves on the path's kappa, by
+#: FLOOR_FACTOR each, the last without a floor (:func:`_floor_removal`)
+FLOOR_STEPS = 3
+FLOOR_FACTOR = 4.0
+
+
+def _floor_removal(path: _Path, m, z, params: Params, step_tol: float):
+    """The path's state re-solved on meshes whose spacing floor falls in FLOOR_STEPS steps to
+    0 (patterned scenes; a smooth cylinder's path has no floor). The floor, 1/8 of the
+    pattern's 2 alpha/n_pattern, can be far coarser than the inlet meniscus, whose length is
+    ~h*^3/lam (at (lam, alpha, beta) = (0.01, 0.5, 2): 1.0e-2 against 2.7e-4). The state
+    carried from there straight to the refinement's mesh started at residuals 1.4e-2 ..
+    5.1e-2 (largest at the cavity ends, above 1e-3 of that over the inlet meniscus), and
+    neither the exact solve nor the ladder converged from it (numerics/NOTES.md).
+    When a step fails, the path's own state is returned (the refinement then starts from it,
+    as without this step: (0.05, 0.1, 4) fails here and solves from there)."""
+    floor = PATH_SPACING_FLOOR * pattern_spacing(params, path.settings.n_pattern)
+    if not math.isfinite(floor):
+        return m, z
+    stage = "cavitation path floor removal"
+    m1, z1 = m, z
+    try:
+        for j in range(1, FLOOR_STEPS + 1):
+            d_min = floor / FLOOR_FACTOR**j if j < FLOOR_STEPS else 0.0
+            m1, z1 = _remesh_exact(path, m1, z1, params, stage, path.kappa, step_tol, d_min=d_min)
+    except _BudgetSpent:
+        raise
+    except ConvergenceError as exc:
+        log.info("%s failed (%s): the refinement starts from the path's state", stage, exc.message)
+        return m, z
+    return m1, z1
+
+
+_GAUSS3 = np.polynomial.legendre.leggauss(3)
+
+
+def _reformation_intervals(m, z, params: Params, p_cav: float):
+    """Per reformation interval e (node e cavitated, node e + 1 full film): e and its wall
+    drag, cylinder shear, pressure drag and lift integrals, split at the front x_f.
+
+    theta jumps from h*/h to 1 at x_f, so Simpson's rule across the interval (with the
+    midpoint's liquid fraction m_e, which its Hermite-Simpson row sets) is only first order
+    there, and with an error that changes with where x_f falls between the nodes, which the
+    Richardson estimate need not see: mu 3.9e-6 off the zone reference at (lam, alpha, beta,
+    phase) = (0.0098, 0.459, -2.149, 0.503) against an estimate of 3.6e-7
+    (numerics/NOTES.md). Here x_f = x_{e+1} - (p_{e+1} - p_cav)/F_{e+1} (as in
+    :func:`moved_fronts`), clipped to the interval; on [x_e, x_f] the cavity (p = p_cav,
+    theta h = h*) and on [x_f, x_{e+1}] the film (theta = 1, p linear from p_cav to
+    p_{e+1}), each by 3-point Gauss-Legendre."""
+    ends, _, F = front_ratios(m, z, params, p_cav)
+    if ends.size == 0:
+        return []
+    p, _, H, _, c = unpack(z)
+    lam = params.lam
+    t, w = _GAUSS3
+    out = []
+    for e, Fe in zip(ends, F, strict=True):
+        xa, xb = float(m.x[e]), float(m.x[e + 1])
+        xf = xb - (p[e + 1] - p_cav) / Fe if Fe > 0.0 else xa
+        xf = min(max(xf, xa), xb)
+        hs = H[e]
+        total = np.zeros(4)
+        for lo, hi, film in ((xa, xf, False), (xf, xb, True)):
+            if hi <= lo:
+                continue
+            x = 0.5 * (lo + hi) + 0.5 * (hi - lo) * t
+            wq = 0.5 * (hi - lo) * w
+            pq = p_cav + (p[e + 1] - p_cav) * (x - xf) / (xb - xf) if film else np.full(3, p_cav)
+            h = pq + surface(x, params) - c
+            th = np.ones(3) if film else hs / h
+            total += [
+                wq @ (lam * (2.0 * th / (3.0 * h) - hs / (2.0 * h * h))),
+                wq @ (lam * (-th / (3.0 * h) + hs / (2.0 * h * h))),
+                wq @ (-surface_slope(x, params) * pq),
+                wq @ pq,
+            ]
+        out.append((int(e), tuple(float(v) for v in total)))
+    return out
 
 
 def _forces(m, z, params: Params, p_cav: float):
@@ -685,6 +776,8 @@ def _forces(m, z, params: Params, p_cav: float):
         -surface_slope(m.x[1:], params) * p[1:],
     )
     lift_i = m.d * 0.5 * (p[:-1] + p[1:]) + m.d**2 * (v["FL"] - v["FR"]) / 12.0
+    for e, parts in _reformation_intervals(m, z, params, p_cav):
+        wall_i[e], shear_i[e], pres_i[e], lift_i[e] = parts
     x0, xn = m.x[0], m.x[-1]
     rt = right_tails(xn, c, H[-1], params, p_cav)
     left = {
@@ -815,6 +908,7 @@ def solve_cavitation(
     # the refinement's exact solves start from carried states whose rupture midpoints can sit
     # on the Fischer-Burmeister corner (numerics/NOTES.md, the large-lam stalls)
     path.corners = True
+    m, z = _floor_removal(path, m, z, params, step_tol)
     err = math.inf
     for _ in range(max_refinements):
         m, z = _remesh_exact(path, m, z, params, "cavitation mesh refinement", kappa, step_tol)

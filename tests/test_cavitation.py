@@ -322,6 +322,58 @@ def test_front_ratio_and_front_move_closed_form():
         assert cs.front_ratios(mesh, moved, P, 0.0)[0].size == 0
 
 
+def test_reformation_interval_integrals_are_split_at_the_front():
+    # cavitation_solver._reformation_intervals: on the reformation interval (node 6
+    # cavitated, node 7 full) the drag, shear, pressure-drag and lift integrands jump with
+    # theta at x_f = x_7 - p_7/F_7; split there, each piece by 3-point Gauss, they match
+    # adaptive quadrature of the piecewise integrands (cavity: p = 0, theta = h*/h; film:
+    # theta = 1, p linear from 0 at x_f to p_7) to the Gauss rule's error on pieces of
+    # 0.07 and 0.13 (measured 6e-9 and 1.2e-8 for the 1/h, 1/h^2 integrands, exact for p).
+    # Simpson's rule across the interval was 12% off in the wall drag here
+    from scipy.integrate import quad
+
+    from softlube.numerics import cavitation_solver as cs
+
+    lam, c, H, p7 = 2.0, -1.0, 1.0, 0.03
+    P = n.Params(lam, 0.1, 0.0)
+    x = np.linspace(-1.0, 1.0, 11)
+    mesh = make_mesh(x, P)
+    theta = np.array([1.0] * 4 + [0.9, 0.8, 0.7] + [1.0] * 4)
+    p = np.array([0.3, 0.2, 0.1, 0.05, 0.0, 0.0, 0.0, p7, 0.3, 0.35, 0.4])
+    z = cd.pack(p, theta, np.full(11, H), np.ones(10), c)
+    h7 = p7 + 0.4**2 - c
+    x_f = 0.4 - p7 / (lam * (h7 - H) / h7**3)
+
+    def pf(t):
+        return p7 * (t - x_f) / (0.4 - x_f)
+
+    def two(f_cav, f_film):
+        kw = {"epsabs": 0.0, "epsrel": 1e-13}
+        return quad(f_cav, 0.2, x_f, **kw)[0] + quad(f_film, x_f, 0.4, **kw)[0]
+
+    def hc(t):
+        return t * t - c
+
+    def hf(t):
+        return pf(t) + t * t - c
+
+    ref = [
+        two(
+            lambda t: lam * H / (6 * hc(t) ** 2),
+            lambda t: lam * (2 / (3 * hf(t)) - H / (2 * hf(t) ** 2)),
+        ),
+        two(
+            lambda t: lam * H / (6 * hc(t) ** 2),
+            lambda t: lam * (-1 / (3 * hf(t)) + H / (2 * hf(t) ** 2)),
+        ),
+        two(lambda t: 0.0, lambda t: -2 * t * pf(t)),
+        two(lambda t: 0.0, pf),
+    ]
+    (e, parts), *rest = cs._reformation_intervals(mesh, z, P, 0.0)
+    assert e == 6 and not rest
+    assert np.array(parts) == pytest.approx(ref, rel=1e-7)
+
+
 # (lam, alpha, beta, phase) of a random-box point (benchmarks/box_sweep.py --random 300
 # --seed 42) and its zone-shooting reference: c, h*, mu, zones (its variants agree to 7e-14)
 FRONT_SCENE = n.Params(
@@ -358,6 +410,22 @@ def test_reformation_fronts_sit_where_p_is_continuous(P, ref):
     mesh = make_mesh(s.x, s.params)
     z = cd.pack(s.p, s.theta, np.full(s.x.size, s.h_star), np.ones(s.x.size - 1), s.c)
     assert np.all(cs.front_ratios(mesh, z, s.params, 0.0)[1] <= cs.FRONT_RATIO)
+
+
+@pytest.mark.slow
+def test_small_lam_box_point_with_interior_fronts_matches_the_zone_reference():
+    # a random-box point (seed 42) that raised at the refinement until the path's spacing
+    # floor was removed in steps (cavitation_solver._floor_removal); with that alone its mu
+    # came out 3.9e-6 off the zone reference (estimate 3.6e-7): Simpson's rule across the
+    # reformation intervals. With the integrals split at the fronts
+    # (_reformation_intervals): c, h*, mu 7.6e-11, 3.1e-10, 6.1e-9 off, estimate 9.4e-8.
+    # Reference: tests/cavitation_zone_reference.py `reference` (its variants agree to 1.4e-12)
+    P = n.Params(0.009798762240735013, 0.45928070098926405, -2.1485456831616023, 0.5029644828559608)
+    c, h, mu = 0.7666133253853452, 0.01346267924586563, 0.15076495032123344
+    s = n.solve(P, tol=1e-6, model="cavitation")
+    assert len(s.cavitated_zones) == 3
+    err = max(abs(s.c - c) / max(abs(c), h), abs(s.h_star - h) / h, abs(s.mu - mu) / mu)
+    assert err < 1e-6 and err <= s.error_estimate
 
 
 @pytest.mark.slow
