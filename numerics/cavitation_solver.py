@@ -33,7 +33,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .adaptation import pattern_spacing
-from .cavitation import cavity_indicator, check_p_cav, flux, right_tails
+from .cavitation import cavity_indicator, check_p_cav, right_tails
 from .cavitation_arclength import ArcPoint, arclength_beta, resolve_at_c, tangent
 from .cavitation_discretisation import interval_state, min_film, pack, unpack
 from .cavitation_newton import CavProblem, adapted_nodes, interpolate, newton
@@ -179,9 +179,14 @@ def front_ratios(m, z, params: Params, p_cav: float):
     downstream of the zone reference's, c 3.9e-6 off; R = 2-5 at (5, 0.1, 1), (5, 0.1, 4))."""
     p, th, H, _, c = unpack(z)
     cav = th < 1.0 - 1e-9
-    ends = np.flatnonzero(cav[:-1] & ~cav[1:] & (p[:-1] - p_cav <= 0.0))
+    # a cavitated node's p equals p_cav to rounding, on either side of it: at (0.05, 0.1, 4)
+    # p = p_cav + 1.5e-24 hid a front with R ~ 1e3 from the moves and the guard (mu 8e-6 off)
+    at_p_cav = p[:-1] - p_cav <= 1e-12 * max(float(np.abs(p - p_cav).max()), 1e-300)
+    ends = np.flatnonzero(cav[:-1] & ~cav[1:] & at_p_cav)
     h = p[ends + 1] + m.g[ends + 1] - c
-    F = flux(h, 1.0, H[ends], params.lam)[0]
+    # (not cavitation.flux: its other rounding of the same F made (0.05, 0.1, 4) fail at the
+    # refinement, numerics/NOTES.md)
+    F = params.lam * (h - H[ends]) / h**3
     with np.errstate(divide="ignore", invalid="ignore"):
         R = np.where(F > 0.0, (p[ends + 1] - p_cav) / (m.d[ends] * F), np.inf)
     return ends, R, F

@@ -320,6 +320,12 @@ def test_front_ratio_and_front_move_closed_form():
         assert pm[4:7] == pytest.approx(F7 * (x[4:7] - x_f), rel=1e-12)
         assert np.array_equal(pm[:4], p[:4]) and np.array_equal(pm[7:], p[7:])
         assert cs.front_ratios(mesh, moved, P, 0.0)[0].size == 0
+    # a cavitated node's p is p_cav only to rounding: p_6 = +1e-24 (as a solve left it at
+    # (0.05, 0.1, 4), where that front had R = 1015) is still a reformation front
+    z, p = state(0.2)
+    p[6] = 1e-24
+    z = cd.pack(p, theta, np.full(11, H), np.ones(10), c)
+    assert list(cs.front_ratios(mesh, z, P, 0.0)[0]) == [6]
 
 
 def test_reformation_interval_integrals_are_split_at_the_front():
