@@ -166,7 +166,13 @@ FRONT_RATIO = 1.5
 FRONT_MOVES_MAX = 8
 
 
-def front_ratios(m, z, params: Params, p_cav: float):
+#: relative p - p_cav below which the final guard and the reformation-interval integrals
+#: take a cavitated node as at p_cav (the front moves along the path keep p - p_cav <= 0:
+#: with this tolerance there too (0.05, 0.1, 1) stalled in the beta leg at 0.7559)
+FRONT_P_ROUNDING = 1e-12
+
+
+def front_ratios(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     """Per reformation interval i (node i cavitated, node i + 1 full): its index and
     R = (p_{i+1} - p_cav)/(d_i F_{i+1}), F = lam (h - h*)/h^3 the film's slope at node i + 1.
 
@@ -180,8 +186,9 @@ def front_ratios(m, z, params: Params, p_cav: float):
     p, th, H, _, c = unpack(z)
     cav = th < 1.0 - 1e-9
     # a cavitated node's p equals p_cav to rounding, on either side of it: at (0.05, 0.1, 4)
-    # p = p_cav + 1.5e-24 hid a front with R ~ 1e3 from the moves and the guard (mu 8e-6 off)
-    at_p_cav = p[:-1] - p_cav <= 1e-12 * max(float(np.abs(p - p_cav).max()), 1e-300)
+    # p = p_cav + 1.5e-24 hid a front with R = 1015 from the guard (mu 8e-6 off); p_rounding
+    # (relative to max |p - p_cav|) takes such nodes as at p_cav
+    at_p_cav = p[:-1] - p_cav <= p_rounding * max(float(np.abs(p - p_cav).max()), 1e-300)
     ends = np.flatnonzero(cav[:-1] & ~cav[1:] & at_p_cav)
     h = p[ends + 1] + m.g[ends + 1] - c
     # (not cavitation.flux: its other rounding of the same F made (0.05, 0.1, 4) fail at the
@@ -725,7 +732,7 @@ def _reformation_intervals(m, z, params: Params, p_cav: float):
     :func:`moved_fronts`), clipped to the interval; on [x_e, x_f] the cavity (p = p_cav,
     theta h = h*) and on [x_f, x_{e+1}] the film (theta = 1, p linear from p_cav to
     p_{e+1}), each by 3-point Gauss-Legendre."""
-    ends, _, F = front_ratios(m, z, params, p_cav)
+    ends, _, F = front_ratios(m, z, params, p_cav, FRONT_P_ROUNDING)
     if ends.size == 0:
         return []
     p, _, H, _, c = unpack(z)
@@ -950,7 +957,7 @@ def solve_cavitation(
             params=params.to_dict(),
             stage="cavitation mass conservation",
         )
-    ends, R, _ = front_ratios(m, z, params, p_cav)
+    ends, R, _ = front_ratios(m, z, params, p_cav, FRONT_P_ROUNDING)
     if check_mass and R.size and not R.max() <= FRONT_RATIO:
         k = int(np.argmax(R))
         raise ConvergenceError(

@@ -321,11 +321,13 @@ def test_front_ratio_and_front_move_closed_form():
         assert np.array_equal(pm[:4], p[:4]) and np.array_equal(pm[7:], p[7:])
         assert cs.front_ratios(mesh, moved, P, 0.0)[0].size == 0
     # a cavitated node's p is p_cav only to rounding: p_6 = +1e-24 (as a solve left it at
-    # (0.05, 0.1, 4), where that front had R = 1015) is still a reformation front
+    # (0.05, 0.1, 4), where that front had R = 1015) is a reformation front for the final
+    # guard and the integrals (FRONT_P_ROUNDING), not for the path's moves
     z, p = state(0.2)
     p[6] = 1e-24
     z = cd.pack(p, theta, np.full(11, H), np.ones(10), c)
-    assert list(cs.front_ratios(mesh, z, P, 0.0)[0]) == [6]
+    assert list(cs.front_ratios(mesh, z, P, 0.0, cs.FRONT_P_ROUNDING)[0]) == [6]
+    assert cs.front_ratios(mesh, z, P, 0.0)[0].size == 0
 
 
 def test_reformation_interval_integrals_are_split_at_the_front():
@@ -415,7 +417,7 @@ def test_reformation_fronts_sit_where_p_is_continuous(P, ref):
     assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
     mesh = make_mesh(s.x, s.params)
     z = cd.pack(s.p, s.theta, np.full(s.x.size, s.h_star), np.ones(s.x.size - 1), s.c)
-    assert np.all(cs.front_ratios(mesh, z, s.params, 0.0)[1] <= cs.FRONT_RATIO)
+    assert np.all(cs.front_ratios(mesh, z, s.params, 0.0, cs.FRONT_P_ROUNDING)[1] <= cs.FRONT_RATIO)
 
 
 @pytest.mark.slow
