@@ -166,9 +166,10 @@ FRONT_RATIO = 1.5
 FRONT_MOVES_MAX = 8
 
 
-#: relative p - p_cav below which the final guard and the reformation-interval integrals
-#: take a cavitated node as at p_cav (the front moves along the path keep p - p_cav <= 0:
-#: with this tolerance there too (0.05, 0.1, 1) stalled in the beta leg at 0.7559)
+#: relative p - p_cav below which the target's front moves (from the refinement on), the
+#: final guard and the reformation-interval integrals take a cavitated node as at p_cav
+#: (the path's moves keep p - p_cav <= 0: with this tolerance there too (0.05, 0.1, 1)
+#: stalled in the beta leg at 0.7559)
 FRONT_P_ROUNDING = 1e-12
 
 
@@ -199,13 +200,13 @@ def front_ratios(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     return ends, R, F
 
 
-def moved_fronts(m, z, params: Params, p_cav: float):
+def moved_fronts(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     """z with every reformation front whose ratio R (:func:`front_ratios`) exceeds
     FRONT_RATIO moved upstream to its estimate x_f = x_{i+1} - (p_{i+1} - p_cav)/F_{i+1}:
     the nodes in (x_f, x_{i+1}) and the midpoints of the intervals between them become full
     film, theta = 1, p = p_cav + F_{i+1} (x - x_f) (the next Newton solve corrects p).
     None when no front needs moving."""
-    ends, R, F = front_ratios(m, z, params, p_cav)
+    ends, R, F = front_ratios(m, z, params, p_cav, p_rounding)
     move = np.flatnonzero(np.isfinite(R) & (R > FRONT_RATIO))
     if move.size == 0:
         return None
@@ -235,6 +236,9 @@ class _Path:
         #: the Fischer-Burmeister corner rule (cavitation_newton.corner_branches): on for
         #: the target's refinement only
         self.corners = False
+        #: front_ratios' p_rounding in the front moves: 0 along the path, FRONT_P_ROUNDING
+        #: from the target's refinement on (as the final guard)
+        self.p_rounding = 0.0
 
     def check_budget(self, nodes: int, params: Params, stage: str):
         """Raise _BudgetSpent once ITERATION_BUDGET Newton iterations are spent."""
@@ -294,7 +298,7 @@ class _Path:
             self.iterations += it
             w_next = reformation_weights(z, k_w)
             if np.abs(w_next - w).max() <= 1e-12:
-                moved = moved_fronts(m, z, params, self.p_cav)
+                moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding)
                 if moved is None:
                     return m, z
                 moves += 1
@@ -920,6 +924,7 @@ def solve_cavitation(
     # the refinement's exact solves start from carried states whose rupture midpoints can sit
     # on the Fischer-Burmeister corner (numerics/NOTES.md, the large-lam stalls)
     path.corners = True
+    path.p_rounding = FRONT_P_ROUNDING
     m, z = _floor_removal(path, m, z, params, step_tol)
     err = math.inf
     for _ in range(max_refinements):
