@@ -10,8 +10,11 @@ Solves the Elrod-Adams problem of :mod:`numerics.cavitation` with the discretisa
    small perturbation (Lambda = lam/(6|c|^(5/2)) = 0.018 at lam0 = 100);
 2. switch the pattern on by natural continuation in beta at lam0, then continue down in
    log lam (secant predictor, step halving; the mesh is re-adapted after every step);
-3. refine: equidistribute the indicator, re-solve, and estimate the error by Richardson
+3. refine: first lower the path meshes' spacing floor to 0 in steps (:func:`_floor_removal`),
+   then equidistribute the indicator, re-solve, and estimate the error by Richardson
    against the every-other-node mesh; shrink the spacing until the estimate <= tol/2.
+   The forces split each reformation interval's integrals at its front
+   (:func:`_reformation_intervals`).
    The estimate divides by 2^1 - 1 = 1, not 15: intervals that hold a rupture or
    reformation point lose order (measured: see RICHARDSON_DIVISOR).
 
@@ -183,7 +186,11 @@ def front_ratios(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     row alone, so a state whose cavity runs past the true front, with the missing film's
     rise as a jump at node i + 1, satisfies every row (numerics/NOTES.md: R = 24.7 at
     (lam, alpha, beta, phase) = (27.7, 0.56, 1.18, 1.91), the front 0.024 = 24 intervals
-    downstream of the zone reference's, c 3.9e-6 off; R = 2-5 at (5, 0.1, 1), (5, 0.1, 4))."""
+    downstream of the zone reference's, c 3.9e-6 off; R = 2-5 at (5, 0.1, 1), (5, 0.1, 4)).
+
+    ``p_rounding``: a cavitated node counts as at p_cav where p - p_cav <= p_rounding
+    max |p - p_cav| (0: p - p_cav <= 0 exactly, the path's moves; FRONT_P_ROUNDING for the
+    target's moves, the final guard and the reformation-interval integrals)."""
     p, th, H, _, c = unpack(z)
     cav = th < 1.0 - 1e-9
     # a cavitated node's p equals p_cav to rounding, on either side of it: at (0.05, 0.1, 4)
@@ -702,7 +709,7 @@ def _floor_removal(path: _Path, m, z, params: Params, step_tol: float):
     5.1e-2 (largest at the cavity ends, above 1e-3 of that over the inlet meniscus), and
     neither the exact solve nor the ladder converged from it (numerics/NOTES.md).
     When a step fails, the path's own state is returned (the refinement then starts from it,
-    as without this step: (0.05, 0.1, 4) fails here and solves from there)."""
+    as without this step)."""
     floor = PATH_SPACING_FLOOR * pattern_spacing(params, path.settings.n_pattern)
     if not math.isfinite(floor):
         return m, z
