@@ -165,6 +165,20 @@ def interval_state(mesh: Mesh, z: np.ndarray, lam: float) -> dict:
     }
 
 
+def midpoint_pressure_partials(d: np.ndarray, v: dict):
+    """Partials of the Hermite midpoint pressure p_m = (p_i + p_j)/2 + d (F_i - F_j)/8 per
+    interval (d its widths, v its :func:`interval_state`): a dict by column offset from p_i
+    (0 p_i, 1 theta_i, 2 h*_i, 4 p_j, 5 theta_j) and the partial by c."""
+    cols = {
+        0: 0.5 + d * v["FLh"] / 8.0,
+        1: d * v["FLt"] / 8.0,
+        2: d * (v["FLH"] - v["FRH"]) / 8.0,
+        4: 0.5 - d * v["FRh"] / 8.0,
+        5: -d * v["FRt"] / 8.0,
+    }
+    return cols, d * (v["FRh"] - v["FLh"]) / 8.0
+
+
 def min_film(mesh: Mesh, z: np.ndarray, lam: float) -> float:
     p, _, _, _, c = unpack(z)
     h = p + mesh.g - c
@@ -238,15 +252,7 @@ def residual_and_jacobian(
         return r, None
 
     i4 = 4 * np.arange(n)  # column of p_i; theta_i +1, H_i +2, m_i +3, p_{i+1} +4, theta_{i+1} +5
-    # partials of p_m (columns p_i, th_i, H_i, p_j, th_j) and of c
-    pm_cols = {
-        0: 0.5 + d * v["FLh"] / 8.0,
-        1: d * v["FLt"] / 8.0,
-        2: d * (v["FLH"] - v["FRH"]) / 8.0,
-        4: 0.5 - d * v["FRh"] / 8.0,
-        5: -d * v["FRt"] / 8.0,
-    }
-    pm_c = d * (v["FRh"] - v["FLh"]) / 8.0
+    pm_cols, pm_c = midpoint_pressure_partials(d, v)
     Fmh = v["Fmh"]
     Fm_cols = {k: Fmh * val for k, val in pm_cols.items()}
     Fm_cols[2] = Fm_cols[2] + v["FmH"]

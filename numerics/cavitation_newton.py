@@ -25,6 +25,7 @@ from .cavitation import cavity_indicator
 from .cavitation_discretisation import (
     CavJacobian,
     interval_state,
+    midpoint_pressure_partials,
     min_film,
     pack,
     residual_and_jacobian,
@@ -188,16 +189,7 @@ def corner_branches(mesh: Mesh, prob: CavProblem, z: np.ndarray, dz: np.ndarray)
     else:
         w = np.asarray(prob.cavity_weight)
     dp, dth, dH, dm, dc = unpack(dz)
-    # partials of p_m = (p_i + p_j)/2 + d (F_i - F_j)/8 (columns p_i, theta_i, h*_i, p_j,
-    # theta_j of z) and of c, as in cavitation_discretisation
-    cols = {
-        0: 0.5 + d * v["FLh"] / 8.0,
-        1: d * v["FLt"] / 8.0,
-        2: d * (v["FLH"] - v["FRH"]) / 8.0,
-        4: 0.5 - d * v["FRh"] / 8.0,
-        5: -d * v["FRt"] / 8.0,
-    }
-    pm_c = d * (v["FRh"] - v["FLh"]) / 8.0
+    cols, pm_c = midpoint_pressure_partials(d, v)
     step = (
         (cols[0] * dp[:-1] + cols[1] * dth[:-1] + cols[2] * dH[:-1] + cols[4] * dp[1:])
         + cols[5] * dth[1:]
