@@ -154,14 +154,23 @@ def equidistribute_capped(y, rho, params: Params, settings: SolverSettings) -> n
     return _equidistribute(y, rho)
 
 
-def interpolate_solution(system: System, z: np.ndarray, x_new: np.ndarray) -> np.ndarray:
+def interpolate_solution(
+    system: System, z: np.ndarray, x_new: np.ndarray, target: System | None = None
+) -> np.ndarray:
     """Initial guess on nodes x_new from the solution z of ``system``.
 
     p is the cubic Hermite interpolant (nodal p and p' = F), which keeps the O(d^4)
     accuracy of the discretisation; where that would make the film thinner than half of
     a positivity-preserving interpolant of h (piecewise linear in log h through nodes and
-    Hermite midpoints), the latter is used instead, so the guess always has h > 0.
-    c and h* are carried over."""
+    Hermite midpoints), the latter is used instead, so the guess has h > 0 at the nodes.
+    c and h* are carried over.
+
+    With ``target`` (the system on x_new) the guess is also checked at the new Hermite
+    midpoints: in a sealed film (h near h*, where F = lam (h - h*)/h^3 changes by
+    lam (3h* - 2h)/h^4 per unit of h) the cubic of an under-resolved path mesh dips
+    between its nodes, the new nodes inherit the dip, and their F puts the new midpoints
+    at h <= 0. Such a guess is replaced by the log-h interpolant everywhere (h smooth
+    through the old nodes and midpoints, F consistent with it)."""
     mesh, params, model = system.mesh, system.params, system.model
     p, c, H = unpack(z)
     cc, HH = c[0], H[0]
@@ -184,4 +193,7 @@ def interpolate_solution(system: System, z: np.ndarray, x_new: np.ndarray) -> np
     h_log = np.exp(np.interp(x_new, y, np.log(model.film(P, model.surface(y, params), cc))))
     bad = ~(h_herm > 0.5 * h_log)
     p_new[bad] = h_log[bad] - g_new[bad] + cc
-    return pack(p_new, cc, HH)
+    guess = pack(p_new, cc, HH)
+    if target is not None and not target.admissible(guess):
+        guess = pack(h_log - g_new + cc, cc, HH)
+    return guess

@@ -70,9 +70,9 @@ def arclength_continuation(
     Returns (system, z) at s_end, or (with ``escape``) as soon as s has moved past the
     starting point by ``escape`` toward s_end with the branch heading there (|t_s| > 0.5),
     so that cheaper natural continuation can resume. Gives up (ConvergenceError) once the
-    branch is more than ``settings.arc_runaway`` times the length of the leg from
-    ``origin`` (the start of the continuation leg; default: here), plus one, away from
-    s_end, after ``settings.arc_max_steps`` steps, or when no step converges."""
+    branch has gone back beyond ``origin`` (the start of the continuation leg;
+    default: here), away from s_end, by more than ``settings.arc_runaway`` times the leg's
+    length (at least 1 in s), after ``settings.arc_max_steps`` steps, or when no step converges."""
     st = ctx.settings
     name = param.name
     stage = f"arclength continuation in {name}"
@@ -138,10 +138,11 @@ def arclength_continuation(
                     stage=stage,
                 )
             continue
-        if abs(s1 - s_end) > st.arc_runaway * abs(s_origin - s_end) + 1.0:
+        if (s_origin - s1) * direction > st.arc_runaway * max(abs(s_origin - s_end), 1.0):
             raise ConvergenceError(
-                f"arclength continuation in {name} ran away from the target "
-                f"(reached {name} = {param.value(s1):.4g})",
+                f"arclength continuation in {name} ran away from the target (reached "
+                f"{name} = {param.value(s1):.4g}, beyond the leg's start "
+                f"{name} = {param.value(s_origin):.4g})",
                 residual=ctx.last_residual,
                 iterations=ctx.iterations,
                 params=params.to_dict(),
@@ -197,12 +198,12 @@ def _remesh_on_branch(system, z, s, tz, ts, param, ctx, stage):
     """Adapt the mesh to the branch point (z, s) and re-solve there with the arclength
     constraint (the tangent carried to the new nodes), which stays regular at folds where
     a fixed-s solve is singular."""
-    x_new, z_new = adapted_guess(system, z, ctx)
+    sys_new, z_new = adapted_guess(system, z, ctx)
+    x_new = sys_new.mesh.x
     tz_new = np.empty_like(z_new)
     tz_new[0:-1:2] = np.interp(x_new, system.mesh.x, tz[0:-1:2])
     tz_new[1:-1:2] = tz[1]
     tz_new[-1] = tz[-1]
-    sys_new = system.on(x_new)
     z1, s1, _ = _corrector(
         sys_new, z_new, s, tz_new, ts, _weights(z_new, ctx.settings.arc_p_nodes), param, ctx, stage
     )

@@ -148,18 +148,20 @@ def solve_on(system: System, z_guess, ctx: Context, stage, max_iter=None, step_t
 
 
 def adapted_guess(system: System, z, ctx: Context, kappa=None):
-    """Nodes adapted to the solution z on [-X, X] and z interpolated onto them."""
+    """The system on nodes adapted to the solution z on [-X, X], and z interpolated onto
+    them (an admissible guess where one can be made: :func:`.adaptation.interpolate_solution`)."""
     X = half_width(z[-1], system.params.beta, ctx.x_hat)
     x_new = adaptation.adapted_nodes(
         system, z, ctx.kappa if kappa is None else kappa, X, ctx.settings
     )
-    return x_new, adaptation.interpolate_solution(system, z, x_new)
+    new = system.on(x_new)
+    return new, adaptation.interpolate_solution(system, z, x_new, target=new)
 
 
 def remesh(system: System, z, ctx: Context, stage, kappa=None, step_tol=None):
     """Adapt the mesh to the solution z, interpolate and re-solve at fixed params."""
-    x_new, z_guess = adapted_guess(system, z, ctx, kappa)
-    return solve_on(system.on(x_new), z_guess, ctx, stage, step_tol=step_tol)
+    new, z_guess = adapted_guess(system, z, ctx, kappa)
+    return solve_on(new, z_guess, ctx, stage, step_tol=step_tol)
 
 
 def dr_ds(system: System, z, param: ContinuationParameter, r0):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 __all__ = ["ConvergenceError", "NonUniqueSolutionError"]
 
 
@@ -13,7 +15,8 @@ class ConvergenceError(RuntimeError):
     message : str
         What failed, without the diagnostics appended to ``str(exc)``.
     residual : float
-        Max-norm of the discrete residual at the last iterate.
+        Max-norm of the discrete residual at the last iterate (NaN where the failing stage
+        evaluated none; ``str(exc)`` then leaves it out).
     iterations : int
         Newton iterations spent in the failing stage.
     params : dict
@@ -37,9 +40,12 @@ class ConvergenceError(RuntimeError):
         self.iterations = int(iterations)
         self.params = dict(params or {})
         self.stage = stage
+        # a stage that failed before any residual was evaluated (a guard, a budget) has
+        # none to report: the diagnostics then leave it out rather than print "nan"
+        res = f"residual {self.residual:.3e}; " if math.isfinite(self.residual) else ""
         detail = (
-            f"{message} [stage: {stage or 'solve'}; residual {self.residual:.3e}; "
-            f"iterations {self.iterations}; at {self.params}]"
+            f"{message} [stage: {stage or 'solve'}; {res}iterations {self.iterations}; "
+            f"at {self.params}]"
         )
         super().__init__(detail)
 

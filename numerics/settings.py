@@ -84,8 +84,15 @@ class SolverSettings:
     """Iterations of one arclength corrector."""
     arc_escape: float = 0.05
     """Leave arclength once this far past the stall (in the continuation parameter)."""
-    arc_runaway: float = 4.0
-    """Give up once |s - target| exceeds this times the leg's length, plus 1."""
+    arc_runaway: float = 0.25
+    """Give up once the branch lies beyond the leg's start, away from the target, by more
+    than this times the leg's length in s (at least 1 in s): a path that turns back past
+    its start has left the branch it was following. No converged path of the default and
+    slow test tiers goes beyond its start at all; the two that turn back (lam = 1e-3,
+    alpha = 0.5, beta = 2 under OpenBLAS's Haswell kernel, and the beta leg of
+    (0.213, 0.410, -5.94, 0.319) from lam0 = 5) are stopped at lam = 76.9 and beta = +2.35
+    (the earlier bound, 4 legs + 1 beyond the target, let them reach lam = 2.7e12 and
+    beta = +18)."""
     arc_grow_iters: int = 6
     """Grow the arclength step after correctors this short; shrink after twice this."""
     singular_tangent: float = 1e-10
@@ -147,6 +154,7 @@ class SolverSettings:
             "arc_max_step",
             "arc_min_step",
             "arc_corrector_tol",
+            "arc_runaway",
             "newton_step_tol",
             "far_spacing",
             "estimate_safety",

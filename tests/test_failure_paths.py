@@ -113,16 +113,37 @@ def test_arclength_lands_on_the_target():
 
 
 def test_arclength_runaway():
-    # with arc_runaway = 0 any point farther than 1 (in log lam) from the target counts
-    # as running away; from lam = 5 toward lam = 0.5 the first step is 2.2 away
+    # a branch that lies beyond its leg's start (away from the target) by more than
+    # arc_runaway times the leg has turned back: the leg below starts ("origin") at lam = 4
+    # and runs to lam = 0.5, so the point at lam = 5 is already log(5/4) = 0.22 beyond it,
+    # more than 0.01 max(log 8, 1) = 0.021
     system, z, _ = _smooth_at(5.0)
     ctx = Context(
-        kappa=_kappa(1e-5, n.DEFAULT_SETTINGS), settings=n.SolverSettings(arc_runaway=0.0)
+        kappa=_kappa(1e-5, n.DEFAULT_SETTINGS), settings=n.SolverSettings(arc_runaway=0.01)
     )
     with pytest.raises(n.ConvergenceError) as info:
-        arclength_continuation(system, z, math.log(0.5), LOG_LAM, ctx)
+        arclength_continuation(system, z, math.log(0.5), LOG_LAM, ctx, origin=math.log(4.0))
     assert "ran away from the target" in info.value.message
+    assert "beyond the leg's start lam = 4" in info.value.message
     assert info.value.stage == "arclength continuation in lam"
+    # with the default bound the same leg from its own start lands on the target
+    ctx = Context(kappa=_kappa(1e-5, n.DEFAULT_SETTINGS))
+    landed, _ = arclength_continuation(system, z, math.log(0.5), LOG_LAM, ctx)
+    assert landed.params.lam == pytest.approx(0.5, rel=1e-14)
+
+
+@pytest.mark.hard_regime
+def test_a_branch_that_turns_back_past_its_start_is_stopped_there():
+    # The beta leg of this case from lam0 = 5 turns back past beta = 0 (its start) and,
+    # before the bound was tied to the leg's start, ran to beta = +18 first; now it stops
+    # within arc_runaway of the leg (5.94 here: beta < 0.25 * 5.94 + one step) and the
+    # solve retries from the next start speed.
+    P = n.Params(0.21319166160764508, 0.4103100484857832, -5.941764955729676, 0.3185829751011517)
+    s = n.solve(P, tol=1e-6)
+    ((lam0, why),) = s.path.retries
+    assert lam0 == 5.0 and "beyond the leg's start beta = 0" in why
+    reached = float(why.split("reached beta = ")[1].split(",")[0])
+    assert 0.25 * abs(P.beta) < reached < 0.5 * abs(P.beta)
 
 
 def test_arclength_no_step_converges_names_a_singular_branch():
@@ -168,3 +189,13 @@ def test_solve_from_a_neighbour_matches_an_independent_solve():
     from softlube.numerics.relative_error import max_relative_error
 
     assert max_relative_error(c, b) < 1e-8
+
+
+def test_a_stage_without_a_residual_reports_none():
+    # a guard or a budget fails before any residual is evaluated: the message leaves the
+    # residual out (never "residual nan"); the field stays NaN for programs
+    e = n.ConvergenceError("ran away", iterations=3, params={"lam": 1.0}, stage="arclength")
+    assert "nan" not in str(e) and "residual" not in str(e)
+    assert math.isnan(e.residual) and "iterations 3" in str(e)
+    e = n.ConvergenceError("stalled", residual=2.5e-3, stage="newton")
+    assert "residual 2.500e-03" in str(e)

@@ -24,6 +24,7 @@ from softlube import numerics as n
 
 
 @pytest.mark.slow
+@pytest.mark.hard_regime
 def test_folded_branch_reaches_the_relaxed_steady_state():
     P = n.Params(1e-3, 0.1, 1.0, 0.0)
     s = n.solve(P, tol=1e-8)
@@ -35,6 +36,7 @@ def test_folded_branch_reaches_the_relaxed_steady_state():
 
 
 @pytest.mark.slow
+@pytest.mark.hard_regime
 def test_continuum_of_steady_states_raises_and_says_so():
     # A point of `box_sweep.py --random 40 --seed 42` (numerics/NOTES.md): on the way down
     # in lam the fixed-lam Jacobian becomes singular to machine precision (a continuum of

@@ -7,6 +7,7 @@ solved on meshes with the full floor (``settings.n_pattern``); the second that t
 is the predictor wherever the film keeps half its thickness and has h > 0 everywhere."""
 
 import numpy as np
+import pytest
 
 from softlube import numerics as n
 from softlube.numerics.arclength import _positive_start
@@ -30,6 +31,7 @@ def test_target_mesh_has_the_full_pattern_floor():
     assert d[strong].max() <= 1.01 * floor, d[strong].max() / floor
 
 
+@pytest.mark.hard_regime
 def test_positive_start_is_the_predictor_except_where_the_film_would_close():
     P = n.Params(0.01, 0.1, 1.0)
     x = np.linspace(-3.0, 3.0, 601)

@@ -272,6 +272,7 @@ def test_cumulative_forces_end_on_the_totals(panel_solutions):
     assert np.all(np.diff(L[inlet]) >= -1e-14)
 
 
+@pytest.mark.hard_regime
 def test_solution_does_not_depend_on_the_start_speed():
     # From lam0 = 5 the beta continuation of this case (a point of the random sample
     # `box_sweep.py --random 100 --seed 7`) runs away from the target, and the solve
@@ -291,6 +292,7 @@ def test_solution_does_not_depend_on_the_start_speed():
         assert getattr(a, q) == pytest.approx(getattr(b, q), rel=1e-8, abs=0)
 
 
+@pytest.mark.hard_regime
 def test_a_fold_cascade_the_fine_path_cannot_pass_is_passed_on_coarser_path_meshes():
     # lam = 1e-3, alpha = 0.5, beta = 2 (a point of the stability map): on the path meshes
     # for tol 1e-5 the arclength corrector stops at lam ~ 0.0030 ("no step converges") from
