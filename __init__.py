@@ -21,7 +21,7 @@ verification
 The names a user needs first are re-exported here: :class:`Params`, :func:`solve`,
 :class:`Solution`, :class:`ConvergenceError` (and its :class:`NonUniqueSolutionError`),
 :func:`dry_contact`, :class:`DryContact`, :func:`sweep` (resumable parameter sweeps,
-:mod:`softlube.numerics.sweep`) and the module :mod:`physical` (SI units <-> lam, alpha,
+:mod:`softlube.numerics.sweeps.sweep`) and the module :mod:`physical` (SI units <-> lam, alpha,
 beta; :mod:`softlube.numerics.physical`).
 """
 
@@ -41,7 +41,7 @@ from .numerics import (
     physical,
     solve,
 )
-from .numerics.sweep import sweep
+from .numerics.sweeps.sweep import sweep
 
 # ``import softlube.physical`` names the same module as ``softlube.numerics.physical``
 sys.modules.setdefault(f"{__name__}.physical", physical)

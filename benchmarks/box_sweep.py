@@ -19,7 +19,7 @@ from __future__ import annotations
 import argparse
 
 from softlube.numerics.reference_problems import BOX_GRID, random_box
-from softlube.numerics.sweep import sweep
+from softlube.numerics.sweeps.sweep import sweep
 
 
 def main(argv=None):

@@ -30,9 +30,9 @@ import time
 import numpy as np
 
 from softlube import numerics as n
-from softlube.numerics import cavitation_arclength as ca
-from softlube.numerics import cavitation_solver as cs
-from softlube.numerics.cavitation_solver import mass_defects, solve_cavitation
+from softlube.numerics.solvers import cavitation as cs
+from softlube.numerics.solvers import cavitation_arclength as ca
+from softlube.numerics.solvers.cavitation import mass_defects, solve_cavitation
 
 
 def main(argv=None):

@@ -24,11 +24,11 @@ import scipy.sparse as sps
 from scipy.sparse.linalg import LinearOperator, splu, svds
 
 from softlube import numerics as n
-from softlube.numerics import cavitation_solver as cs
-from softlube.numerics.cavitation_discretisation import pack, residual_and_jacobian
+from softlube.numerics.discretisation.cavitation_rows import pack, residual_and_jacobian
+from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.errors import ConvergenceError
-from softlube.numerics.mesh import make_mesh
 from softlube.numerics.reference_problems import random_box
+from softlube.numerics.solvers import cavitation as cs
 
 
 def _index(count: int, seed: int, lam: float) -> int:

@@ -22,11 +22,11 @@ import math
 import numpy as np
 
 from softlube import numerics as n
-from softlube.numerics import cavitation_solver as cs
-from softlube.numerics.cavitation_discretisation import pack
-from softlube.numerics.cavitation_newton import interpolate
-from softlube.numerics.mesh import make_mesh
+from softlube.numerics.discretisation.cavitation_rows import pack
+from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.settings import DEFAULT_SETTINGS
+from softlube.numerics.solvers import cavitation as cs
+from softlube.numerics.solvers.semismooth import interpolate
 
 
 def split(x: np.ndarray, k: int) -> np.ndarray:

@@ -25,7 +25,7 @@ from softlube.numerics.reference_problems import SOLVE_TABLE
 _ONE = """
 import json, sys
 from softlube import numerics as n
-from softlube.numerics.cavitation_solver import mass_defects
+from softlube.numerics.solvers.cavitation import mass_defects
 lam, alpha, beta, phase, tol = map(float, sys.argv[1:6])
 try:
     s = n.solve(n.Params(lam, alpha, beta, phase), tol=tol, model="cavitation")

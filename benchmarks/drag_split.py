@@ -4,7 +4,7 @@
 
 For the reference panel and lam = 1000, alpha = 0.6, beta = 4, Newton at each tol: the
 split miss |drag_shear + drag_pressure - drag| / drag (zero for the exact solution, see
-numerics/forces.py), next to the error estimate (which covers drag, not its parts).
+numerics/discretisation/forces.py), next to the error estimate (which covers drag, not its parts).
 """
 
 from __future__ import annotations

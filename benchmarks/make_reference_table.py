@@ -83,8 +83,8 @@ def scene_row(case, newton, bvp):
 def solve_scenes(work, tol, workers, table_only):
     """Both methods over SCENES through the sweep stores in ``work``; the rows."""
     from softlube.numerics.params import Params
-    from softlube.numerics.sweep import sweep
-    from softlube.numerics.sweep_store import SweepStore
+    from softlube.numerics.sweeps.store import SweepStore
+    from softlube.numerics.sweeps.sweep import sweep
 
     recs = {}
     for method in ("newton", "bvp"):

@@ -54,7 +54,7 @@ MUTANTS = [
     # -- far-field series (coefficients, signs, orders) ---------------------------------
     (
         "far_b6",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "beta * beta / 12.0),",
         "beta * beta / 24.0),",
         FAR,
@@ -62,7 +62,7 @@ MUTANTS = [
     ),
     (
         "far_a5",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "5: -lam * (2 * c - H) / 5.0,",
         "5: -lam * (2 * c - H) / 6.0,",
         FAR,
@@ -70,7 +70,7 @@ MUTANTS = [
     ),
     (
         "far_a7_sign",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "7: -3 * lam * (8 * c * c - 8 * c * H + b2) / 56.0,",
         "7: -3 * lam * (8 * c * c + 8 * c * H + b2) / 56.0,",
         FAR,
@@ -78,7 +78,7 @@ MUTANTS = [
     ),
     (
         "far_a8_drop",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "8: -lam * lam / 12.0,",
         "8: 0.0 * lam,",
         FAR,
@@ -86,7 +86,7 @@ MUTANTS = [
     ),
     (
         "far_shear_b2",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "2: -lam / 3.0,",
         "2: -lam / 6.0,",
         FAR,
@@ -94,7 +94,7 @@ MUTANTS = [
     ),
     (
         "far_osc_sign",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "- 6 * u**7 * np.cos(arg) / (k * k))",
         "+ 6 * u**7 * np.cos(arg) / (k * k))",
         FAR,
@@ -102,7 +102,7 @@ MUTANTS = [
     ),
     (
         "far_pd_mean",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "- lam * beta * beta / 4.0",
         "- lam * beta * beta / 2.0",
         FAR,
@@ -110,7 +110,7 @@ MUTANTS = [
     ),
     (
         "far_b9_drop",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "9: lam * lam * (32 * c / 45.0 - 7 * H / 15.0),",
         "9: 0.0 * lam,",
         FAR,
@@ -118,7 +118,7 @@ MUTANTS = [
     ),
     (
         "far_dadc",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "5: -2 * lam / 5.0,",
         "5: -2 * lam / 4.0,",
         FAR,
@@ -126,7 +126,7 @@ MUTANTS = [
     ),
     (
         "far_load_osc",
-        "numerics/far_field.py",
+        "numerics/models/far_field.py",
         "return lam * beta * x**-6 * np.cos(k * x + ph) / (k * k)",
         "return -lam * beta * x**-6 * np.cos(k * x + ph) / (k * k)",
         FAR,
@@ -135,7 +135,7 @@ MUTANTS = [
     # -- the model's equations ----------------------------------------------------------
     (
         "model_wall",
-        "numerics/full_sommerfeld.py",
+        "numerics/models/full_sommerfeld.py",
         "return lam * (2.0 / (3.0 * h) - H / (2.0 * h * h))",
         "return lam * (2.0 / (3.0 * h) - H / (2.5 * h * h))",
         CORE,
@@ -143,7 +143,7 @@ MUTANTS = [
     ),
     (
         "model_Fh",
-        "numerics/full_sommerfeld.py",
+        "numerics/models/full_sommerfeld.py",
         "Fh = lam * (3.0 * H - 2.0 * h) * ih3 * ih",
         "Fh = lam * (3.0 * H - 2.1 * h) * ih3 * ih",
         CORE,
@@ -151,7 +151,7 @@ MUTANTS = [
     ),
     (
         "model_surface",
-        "numerics/full_sommerfeld.py",
+        "numerics/models/full_sommerfeld.py",
         "return x * x + 0.5 * params.beta * np.cos(params.k * x + params.phase)",
         "return x * x + 0.5 * params.beta * np.cos(params.k * x - params.phase)",
         CORE,
@@ -160,7 +160,7 @@ MUTANTS = [
     # -- discretisation -----------------------------------------------------------------
     (
         "hs_mid",
-        "numerics/hermite_simpson.py",
+        "numerics/discretisation/hermite_simpson.py",
         "pm = 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 8.0",
         "pm = 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 6.0",
         CORE,
@@ -168,7 +168,7 @@ MUTANTS = [
     ),
     (
         "hs_load",
-        "numerics/hermite_simpson.py",
+        "numerics/discretisation/hermite_simpson.py",
         "d * d * (FL - FR) / 12.0",
         "d * d * (FL - FR) / 10.0",
         CORE,
@@ -176,7 +176,7 @@ MUTANTS = [
     ),
     (
         "hs_simpson",
-        "numerics/hermite_simpson.py",
+        "numerics/discretisation/hermite_simpson.py",
         "d * (FL + 4.0 * Fm + FR) / 6.0",
         "d * (FL + 2.0 * Fm + FR) / 4.0",
         CORE,
@@ -184,7 +184,7 @@ MUTANTS = [
     ),
     (
         "forces_simpson",
-        "numerics/forces.py",
+        "numerics/discretisation/forces.py",
         "return mesh.d * (L + 4.0 * M + R) / 6.0",
         "return mesh.d * (L + 2.0 * M + R) / 4.0",
         CORE,
@@ -192,16 +192,16 @@ MUTANTS = [
     ),
     (
         "forces_mu",
-        "numerics/forces.py",
+        "numerics/discretisation/forces.py",
         "mu=0.75 * float(drag),",
         "mu=0.8 * float(drag),",
         CORE,
         "mu = (3/4) drag factor",
     ),
-    # the compiled loops the full-Sommerfeld Newton step runs (numerics/kernels.py)
+    # the compiled loops the full-Sommerfeld Newton step runs (numerics/discretisation/kernels.py)
     (
         "kern_simpson",
-        "numerics/kernels.py",
+        "numerics/discretisation/kernels.py",
         "r[2 * i + 1] = p1 - p0 - di * (FL + 4.0 * Fm + FR) / 6.0",
         "r[2 * i + 1] = p1 - p0 - di * (FL + 2.0 * Fm + FR) / 4.0",
         CORE,
@@ -209,7 +209,7 @@ MUTANTS = [
     ),
     (
         "kern_load",
-        "numerics/kernels.py",
+        "numerics/discretisation/kernels.py",
         "q[i] = di * 0.5 * (p0 + p1) + di * di * (FL - FR) / 12.0",
         "q[i] = di * 0.5 * (p0 + p1) + di * di * (FL - FR) / 10.0",
         CORE,
@@ -217,7 +217,7 @@ MUTANTS = [
     ),
     (
         "kern_jac_c",
-        "numerics/kernels.py",
+        "numerics/discretisation/kernels.py",
         "pm_c = di * (-FhL + FhR) / 8.0",
         "pm_c = di * (FhL - FhR) / 8.0",
         CORE,
@@ -225,7 +225,7 @@ MUTANTS = [
     ),
     (
         "kern_jac_du",
-        "numerics/kernels.py",
+        "numerics/discretisation/kernels.py",
         "du[k + 1] = 1.0 - di * (4.0 * Fm_pj + FhR) / 6.0",
         "du[k + 1] = 1.0 - di * (2.0 * Fm_pj + FhR) / 6.0",
         CORE,
@@ -234,7 +234,7 @@ MUTANTS = [
     # -- estimates, tolerances, domain, meshes ------------------------------------------
     (
         "richardson_15",
-        "numerics/full_solver.py",
+        "numerics/solvers/strategy.py",
         "np.abs(q_f - q_c) / 15.0 / relative_scale(q_f)",
         "np.abs(q_f - q_c) / 150.0 / relative_scale(q_f)",
         CORE,
@@ -242,7 +242,7 @@ MUTANTS = [
     ),
     (
         "sum_drop_trunc",
-        "numerics/full_solver.py",
+        "numerics/solvers/strategy.py",
         "err = err_mesh + err_trunc",
         "err = err_mesh",
         CORE,
@@ -250,7 +250,7 @@ MUTANTS = [
     ),
     (
         "kappa_exp",
-        "numerics/full_solver.py",
+        "numerics/solvers/strategy.py",
         "return (2880.0 * tol / st.kappa_nodes) ** 0.2",
         "return (2880.0 * tol / st.kappa_nodes) ** 0.25",
         CORE,
@@ -258,7 +258,7 @@ MUTANTS = [
     ),
     (
         "rigid_start",
-        "numerics/full_solver.py",
+        "numerics/solvers/strategy.py",
         "p = (lam * ac**-1.5 / 6.0) *",
         "p = (lam * ac**-1.5 / 3.0) *",
         CORE,
@@ -298,7 +298,7 @@ MUTANTS = [
     ),
     (
         "indicator_24",
-        "numerics/adaptation.py",
+        "numerics/discretisation/adaptation.py",
         "d4 = 24.0 * np.abs(dd)",
         "d4 = 2.4 * np.abs(dd)",
         CORE,
@@ -306,7 +306,7 @@ MUTANTS = [
     ),
     (
         "indicator_order",
-        "numerics/adaptation.py",
+        "numerics/discretisation/adaptation.py",
         "for k in range(1, 5):",
         "for k in range(1, 4):",
         CORE,
@@ -314,7 +314,7 @@ MUTANTS = [
     ),
     (
         "even_intervals",
-        "numerics/adaptation.py",
+        "numerics/discretisation/adaptation.py",
         "n += n % 2",
         "n += 0",
         ["tests/test_richardson_mesh.py", *CORE],
@@ -322,7 +322,7 @@ MUTANTS = [
     ),
     (
         "trunc_safety",
-        "numerics/truncation.py",
+        "numerics/solvers/truncation.py",
         "safety = 1.0 / (1.0 - w**-ORDER)",
         "safety = 0.1",
         ["tests/test_truncation.py", *CORE],
@@ -330,7 +330,7 @@ MUTANTS = [
     ),
     (
         "trunc_widens",
-        "numerics/truncation.py",
+        "numerics/solvers/truncation.py",
         "WIDENS = (1.5, 2.0)",
         "WIDENS = (1.5,)",
         ["tests/test_truncation.py", *CORE],

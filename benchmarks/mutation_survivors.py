@@ -17,7 +17,7 @@ import inspect
 import sys
 
 from softlube import numerics as n
-from softlube.numerics import adaptation
+from softlube.numerics.discretisation import adaptation
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.relative_error import relative_errors
 from softlube.numerics.settings import DEFAULT_SETTINGS

@@ -1,15 +1,15 @@
-"""Rerunnable benchmark: softlube's scaling suite (the code is softlube.verification.scaling,
+"""Rerunnable benchmark: softlube's scaling suite (the code is softlube.verification.bench.scaling,
 run by `softlube bench --suite scaling`).
 
     python benchmarks/scaling.py [--quick] [--out benchmarks/results]
 
 Writes JSON/CSV (and PNG with matplotlib) to --out; prints the summary (see
-softlube.verification.bench).
+softlube.verification.bench.suite).
 """
 
 import sys
 
-from softlube.verification.cli import main
+from softlube.cli import main
 
 if __name__ == "__main__":
     args = sys.argv[1:]

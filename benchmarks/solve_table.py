@@ -16,7 +16,7 @@ from pathlib import Path
 
 from softlube.numerics.reference_problems import SOLVE_TABLE
 from softlube.numerics.relative_error import max_relative_error
-from softlube.numerics.sweep import sweep
+from softlube.numerics.sweeps.sweep import sweep
 
 KEYS = ("lam", "alpha", "beta", "phase")
 

@@ -1,15 +1,15 @@
-"""Rerunnable benchmark: softlube's stability suite (the code is softlube.verification.stability_map,
+"""Rerunnable benchmark: softlube's stability suite (the code is softlube.verification.bench.stability_map,
 run by `softlube bench --suite stability`).
 
     python benchmarks/stability_map.py [--quick] [--out benchmarks/results]
 
 Writes JSON/CSV (and PNG with matplotlib) to --out; prints the summary (see
-softlube.verification.bench).
+softlube.verification.bench.suite).
 """
 
 import sys
 
-from softlube.verification.cli import main
+from softlube.cli import main
 
 if __name__ == "__main__":
     args = sys.argv[1:]

@@ -7,9 +7,9 @@ Prints, for each reference problem of the test panel, the largest relative chang
 (c, h*, mu) for x_hat = 15, 20, 30 (the solver's default) and the node counts.
 """
 
-from softlube.numerics.full_solver import solve_newton
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.settings import SolverSettings
+from softlube.numerics.solvers.strategy import solve_newton
 
 
 def main():

@@ -15,15 +15,15 @@ import sys
 import numpy as np
 
 from softlube import numerics as n
-from softlube.numerics.branch import half_width
-from softlube.numerics.forces import forces
-from softlube.numerics.full_solver import solve_newton
-from softlube.numerics.hermite_simpson import System, pack
-from softlube.numerics.newton import newton
+from softlube.numerics.discretisation.forces import forces
+from softlube.numerics.discretisation.hermite_simpson import System, pack
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.relative_error import relative_errors
 from softlube.numerics.settings import DEFAULT_SETTINGS
-from softlube.numerics.truncation import truncation_estimate
+from softlube.numerics.solvers.branch import half_width
+from softlube.numerics.solvers.newton import newton
+from softlube.numerics.solvers.strategy import solve_newton
+from softlube.numerics.solvers.truncation import truncation_estimate
 
 
 def _restricted(sol, x_hat):

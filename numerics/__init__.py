@@ -20,27 +20,33 @@ dry_contact(alpha, beta, phase=0.0) -> DryContact
 reference_problems
     named parameter sets shared by tests, benchmarks and verification.
 
-Layers (each module has one job; ``numerics/NOTES.md`` is the design)
--------------------------------------------------------------------
-model, full_sommerfeld, far_field
-    what a model is; the full-Sommerfeld equations; their far-field series.
-mesh, hermite_simpson, bordered
-    the mesh; the discrete rows, Jacobian and the system Newton solves; the bordered
-    tridiagonal solve.
-newton, branch, continuation, arclength, adaptation
-    damped Newton; the continuation parameter and shared primitives; natural-parameter
-    and pseudo-arclength continuation; mesh adaptation.
-full_solver, bvp_solver, solve
-    the strategy (start, path, refinement, estimate); the solve_bvp cross-check; the
-    public dispatch.
-forces, relative_error
-    drag, its parts and lift; the relative error over (c, h*, mu).
+Layout (folders are layers; each module has one job; docs/design.md is the design)
+---------------------------------------------------------------------------------
+params, settings, errors, solution, path, relative_error
+    the records: parameters, every budget and tolerance, the errors a failed solve raises,
+    the result, the path it took; the relative error every comparison uses.
+solve, physical, reference_problems
+    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets.
+models/
+    the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
+discretisation/
+    meshes, discrete rows and Jacobians, linear solves, forces.
+solvers/
+    Newton, continuation (natural, arclength: where a new continuation parameter goes),
+    the strategy, the truncation estimate, non-uniqueness; the cavitation solver.
+crosscheck/
+    independent methods for the full model (solve_bvp, shooting, fixed meshes): where a new
+    solver method goes.
+reduced/
+    the rigid, homogenised and dry models, the exact dry contact, ``model="auto"``.
+sweeps/
+    resumable parameter sweeps on any Executor.
 """
 
-from .dry_contact import DryContact, dry_contact
 from .errors import ConvergenceError, NonUniqueSolutionError
 from .params import Params
 from .path import PathStep, SolvePath
+from .reduced.dry_contact import DryContact, dry_contact
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 from .solve import METHODS, MODELS, solve

@@ -22,7 +22,7 @@ class SolverSettings:
     """Truncation X = x_hat sqrt(max(1, |c| + |beta|/2)) to start with: at 30 the far-field
     series keep c, h*, mu within 1.8e-11 of x_hat = 60 on the reference panel
     (benchmarks/truncation.py), but not everywhere (5.0e-10 at lam = 20, alpha = 1, beta = 1):
-    the truncation estimate (:mod:`.truncation`) widens the domain where it must."""
+    the truncation estimate (:mod:`softlube.numerics.solvers.truncation`) widens the domain where it must."""
 
     # -- start and path ------------------------------------------------------------------
     lam_rigid: float = 5.0

@@ -33,7 +33,7 @@ class Solution:
         Rescaled drag int [lam/(6h) + h p'/2] dx, and its cylinder-form parts: shear
         int [lam/(6h) - h p'/2] dx and pressure projection -int h_top' p dx. drag is
         under the error estimate (mu = 3 drag/4); drag_shear and drag_pressure are
-        uncontrolled diagnostics (:mod:`.forces`): their sum misses drag by 2e-7 to 1.8e-6
+        uncontrolled diagnostics (:mod:`softlube.numerics.discretisation.forces`): their sum misses drag by 2e-7 to 1.8e-6
         relative at tol 1e-6 and up to 14 tol at tol 1e-10 on the panel, 1.35e-4 at
         lam = 1e-3, alpha = 0.02, beta = -8.71, tol 1e-6.
     load : float
@@ -41,9 +41,9 @@ class Solution:
     error_estimate : float
         Estimated largest relative error over (c, h*, mu). Method "newton": the mesh error
         (Richardson between the mesh and its every-other-node coarsening, |Q_n - Q_n/2|/15)
-        plus the far-field truncation error (:mod:`.truncation`); method "bvp": the change
+        plus the far-field truncation error (:mod:`softlube.numerics.solvers.truncation`); method "bvp": the change
         under a 10x tighter solve_bvp tolerance plus the same truncation part with solve_bvp
-        as the solver (:mod:`.bvp_solver`); other methods and models
+        as the solver (:mod:`softlube.numerics.crosscheck.bvp`); other methods and models
         say in their own docs what theirs covers. An estimate, not a bound. c is measured
         relative to max(|c|, h*) (c passes through 0 as lam grows).
     nodes, iterations : int

@@ -1,8 +1,8 @@
 """The public entry point: ``solve(params, tol, method, model)`` validates and dispatches.
 
 Models (the equations): "full" (full Sommerfeld, the paper's model and the default: a
-:class:`~.model.Model` record, :mod:`.full_sommerfeld`); "cavitation" (mass-conserving
-Elrod-Adams cavitation, its own unknowns and solver, :mod:`.cavitation_solver`); the reduced
+:class:`~softlube.numerics.models.model.Model` record, :mod:`softlube.numerics.models.full_sommerfeld`); "cavitation" (mass-conserving
+Elrod-Adams cavitation, its own unknowns and solver, :mod:`softlube.numerics.solvers.cavitation`); the reduced
 models "rigid", "homogenised", "dry", whose error_estimate is the model's own error; and
 "auto", the cheapest of them that meets tol (full otherwise). Methods (how the full model is
 solved): "newton" (adaptive Hermite-Simpson + Newton with continuation, the primary solver),
@@ -12,22 +12,22 @@ baseline).
 
 from __future__ import annotations
 
-from .auto_model import solve_auto
-from .bvp_solver import solve_bvp_method
-from .cavitation_solver import solve_cavitation
-from .dry_model import solve_dry
-from .full_solver import solve_newton
-from .full_sommerfeld import FULL_SOMMERFELD
-from .homogenised import solve_homogenised
+from .crosscheck.bvp import solve_bvp_method
+from .crosscheck.shooting import solve_shooting
+from .models.full_sommerfeld import FULL_SOMMERFELD
 from .params import Params
-from .rigid import solve_rigid
+from .reduced.auto import solve_auto
+from .reduced.dry import solve_dry
+from .reduced.homogenised import solve_homogenised
+from .reduced.rigid import solve_rigid
 from .settings import DEFAULT_SETTINGS, SolverSettings
-from .shooting import solve_shooting
 from .solution import Solution
+from .solvers.cavitation import solve_cavitation
+from .solvers.strategy import solve_newton
 
 __all__ = ["METHODS", "MODELS", "OWN_SOLVER_MODELS", "REDUCED_MODELS", "TOL_RANGE", "solve"]
 
-#: model name -> the model's equations (a :class:`~.model.Model`)
+#: model name -> the model's equations (a :class:`~softlube.numerics.models.model.Model`)
 MODELS = {"full": FULL_SOMMERFELD}
 #: method name -> solver(params, tol, *, start, settings, model) -> Solution
 METHODS = {
@@ -86,15 +86,15 @@ def solve(
     method : {"newton", "bvp", "shooting"}
         "newton": adaptive Hermite-Simpson with continuation (the primary solver).
         "bvp": scipy.integrate.solve_bvp, an independent cross-check (slower).
-        "shooting": the paper's method, RK45 shooting (a baseline; :mod:`.shooting`).
+        "shooting": the paper's method, RK45 shooting (a baseline; :mod:`softlube.numerics.crosscheck.shooting`).
     model : {"full", "cavitation", "rigid", "homogenised", "dry", "auto"}
         The equations solved: "full" (full Sommerfeld, :data:`MODELS`) or "cavitation"
-        (mass-conserving Elrod-Adams cavitation at p_cav, :mod:`.cavitation`; method
+        (mass-conserving Elrod-Adams cavitation at p_cav, :mod:`softlube.numerics.models.cavitation`; method
         "newton" only, ``start`` not used; returns a ``CavitationSolution`` with theta);
         or a reduced model (:data:`REDUCED_MODELS`: rigid small deformation, lam >= 13.7;
         two-scale homogenised; dry, smooth lam <= 0.3) whose ``error_estimate`` is the
         model's own error; or "auto": the cheapest of these whose estimate is <= tol, else
-        full with ``method`` (``Solution.notes`` says which and why; :mod:`.auto_model`).
+        full with ``method`` (``Solution.notes`` says which and why; :mod:`softlube.numerics.reduced.auto`).
         Reduced models ignore ``method``, ``start``, ``settings``.
     p_cav : float
         Cavitation pressure (<= 0; 0 is the ambient pressure) of model "cavitation".
@@ -103,7 +103,7 @@ def solve(
         path begins there (a sweep passes each point's solution to its neighbour). If that
         path fails, the solver falls back to its own start. Used by method "newton".
     settings : SolverSettings
-        Budgets and tolerances (:mod:`.settings`); the defaults are the tested ones.
+        Budgets and tolerances (:mod:`softlube.numerics.settings`); the defaults are the tested ones.
 
     Returns
     -------

@@ -3,10 +3,10 @@
 
 import numpy as np
 
-from softlube.numerics.branch import half_width
-from softlube.numerics.forces import forces
-from softlube.numerics.hermite_simpson import System, pack
-from softlube.numerics.newton import newton
+from softlube.numerics.discretisation.forces import forces
+from softlube.numerics.discretisation.hermite_simpson import System, pack
+from softlube.numerics.solvers.branch import half_width
+from softlube.numerics.solvers.newton import newton
 
 
 def restricted(sol, x_hat):

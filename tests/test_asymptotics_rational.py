@@ -11,13 +11,7 @@ import pytest
 import sympy as sp
 from scipy.integrate import quad
 
-from softlube.asymptotics._rational import (
-    X,
-    cumulative,
-    fourier_cos,
-    integral_R,
-    numer_denom,
-)
+from softlube.asymptotics._rational import X, cumulative, fourier_cos, integral_R, numer_denom
 
 a = 1 + X**2
 k = sp.Symbol("k", positive=True)

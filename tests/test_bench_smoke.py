@@ -11,10 +11,10 @@ import math
 
 import pytest
 
+from softlube.cli import main
 from softlube.numerics import Params
-from softlube.verification import work_precision
-from softlube.verification.bench import run_bench
-from softlube.verification.cli import main
+from softlube.verification.bench import work_precision
+from softlube.verification.bench.suite import run_bench
 
 
 def test_bench_smoke_cli_json(tmp_path, capsys):
@@ -63,7 +63,7 @@ def test_bench_rejects_unknown_suite(tmp_path):
 def test_interrupted_work_precision_keeps_its_finished_scenes(tmp_path, monkeypatch):
     """The CSV is rewritten after each scene: a run stopped in its second scene leaves the
     first scene's rows on disk (the solves are stubbed: this checks the writing only)."""
-    from softlube.verification import bench
+    from softlube.verification.bench import suite as bench
 
     scenes = {"first": Params(100.0, 0.1, 0.0), "second": Params(5.0, 0.1, 0.0)}
 

@@ -1,8 +1,8 @@
-"""solve_bvp's error estimate covers the far-field truncation (numerics/bvp_solver.py).
+"""solve_bvp's error estimate covers the far-field truncation (numerics/crosscheck/bvp.py).
 
 At lam = 20, alpha = 1, beta = 1 the default domain (x_hat = 30, the domain of bvp's
 tol-1e-4 Newton guess) has a truncation error of 5.0e-10 in mu (against x_hat = 90,
-numerics/truncation.py), five times tol = 1e-10. Measured: bvp's truncation part is 5.3e-10
+numerics/solvers/truncation.py), five times tol = 1e-10. Measured: bvp's truncation part is 5.3e-10
 there, so it widens the domain to 2X (then 5.9e-12) and ends 1.6e-11 from Newton at tol
 1e-10. The reference is Newton on the doubled domain (x_hat = 60): a different method on a
 domain whose own truncation is far below tol, so without the truncation part bvp would

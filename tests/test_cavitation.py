@@ -11,9 +11,9 @@ import pytest
 
 from softlube import numerics as n
 from softlube.asymptotics import swift_stieber as ss
-from softlube.numerics import cavitation
-from softlube.numerics import cavitation_discretisation as cd
-from softlube.numerics.mesh import make_mesh
+from softlube.numerics.discretisation import cavitation_rows as cd
+from softlube.numerics.discretisation.mesh import make_mesh
+from softlube.numerics.models import cavitation
 
 
 @pytest.mark.parametrize(
@@ -137,7 +137,7 @@ def test_complementarity_and_constant_flux(large_lam):
 
 
 def test_mass_defects_and_the_guard(large_lam, monkeypatch):
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
 
     # closed form: theta = h*/h in the zone gives no defect; theta 10% low gives 0.1
     x = np.linspace(0.0, 1.0, 11)
@@ -204,7 +204,7 @@ def test_patterned_zones_conserve_mass(patterned):
     # and in the exit zone (the right-end row pins it; at tol 1e-4, from an unprojected
     # start, its far field carried 1.7e-5 of Newton's step tolerance)
     s = patterned
-    from softlube.numerics.cavitation_solver import mass_defects
+    from softlube.numerics.solvers.cavitation import mass_defects
 
     d = mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
     assert len(d) >= 2 and max(d) < 1e-9
@@ -213,7 +213,7 @@ def test_patterned_zones_conserve_mass(patterned):
 def test_a_carried_state_keeps_each_nodes_regime():
     # an exact-looking state with an interior zone (a reformation, where theta jumps to 1)
     # and an exit zone: p > 0 and theta = 1 outside the zones, p = 0 and theta = h*/h inside
-    from softlube.numerics import cavitation_newton as cn
+    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(1.0, 0.1, 0.5)
     x = np.linspace(-3.0, 3.0, 61)
@@ -254,7 +254,7 @@ def test_a_carried_state_keeps_each_nodes_regime():
 def test_the_iteration_budget_ends_a_solve_with_diagnostics(monkeypatch):
     # a solve that does not converge must end: past the budget the next Newton solve raises
     # (here after the rigid start's first solve, which takes more than 3 iterations)
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
 
     monkeypatch.setattr(cs, "ITERATION_BUDGET", 3)
     with pytest.raises(n.ConvergenceError, match="budget of 3 Newton iterations") as exc:
@@ -266,7 +266,7 @@ def test_the_iteration_budget_ends_a_solve_with_diagnostics(monkeypatch):
 @pytest.mark.parametrize(
     ("lam", "beta", "ref"),
     [
-        # the zone-shooting reference (tests/cavitation_zone_reference.py: an ODE shooting
+        # the zone-shooting reference (tests/references/cavitation_zones.py: an ODE shooting
         # across each zone's exact edges, its own variants agree to 1e-12):
         # c, h*, mu and the zones
         (0.5, 1.0, (0.371680311324, 0.165258088393, 0.859659463678, 1)),
@@ -288,7 +288,7 @@ def test_patterned_small_lam_solves_match_the_zone_shooting_reference(lam, beta,
 
 
 def test_front_ratio_and_front_move_closed_form():
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
 
     # nodes 0-3 full, 4-6 cavitated, 7-10 full on a uniform mesh (d = 0.2), h = p + x^2 - c;
     # the first full node after the cavity carries p_7, against the film's slope there
@@ -340,7 +340,7 @@ def test_reformation_interval_integrals_are_split_at_the_front():
     # Simpson's rule across the interval was 12% off in the wall drag here
     from scipy.integrate import quad
 
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
 
     lam, c, H, p7 = 2.0, -1.0, 1.0, 0.03
     P = n.Params(lam, 0.1, 0.0)
@@ -395,7 +395,7 @@ FRONT_REF = (-4.266807379652822, 5.388105297651098, 6.842724711089207, 2)
     ("P", "ref"),
     [
         (FRONT_SCENE, FRONT_REF),
-        # the zone-shooting reference (tests/cavitation_zone_reference.py, beta path 0 -> 1)
+        # the zone-shooting reference (tests/references/cavitation_zones.py, beta path 0 -> 1)
         (n.Params(0.05, 0.1, 1.0), (0.665235587725, 0.0267864938478, 0.29078144242, 1)),
     ],
     ids=["lam27.7", "lam0.05"],
@@ -408,7 +408,7 @@ def test_reformation_fronts_sit_where_p_is_continuous(P, ref):
     # groove cavity (0.758, 0.819) the reference does not have (refused by the old jump
     # guard). With them (tol 1e-6): 2.6e-8, 2.8e-8, 1.9e-8 (estimate 3.5e-8), and 6.2e-10,
     # 6.9e-9, 1.5e-8 (estimate 1.4e-7) in c, h*, mu
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
 
     s = n.solve(P, tol=1e-6, model="cavitation")
     c, h, mu, zones = ref
@@ -430,7 +430,7 @@ def test_small_lam_box_point_with_interior_fronts_matches_the_zone_reference():
     # the target's front moves taking p_cav to rounding (FRONT_P_ROUNDING) as well, 5.3e-7
     # off at most, against an estimate of 1.7e-7: within tol, not within the estimate (the
     # estimate's under-coverage, numerics/NOTES.md), so only tol is asserted.
-    # Reference: tests/cavitation_zone_reference.py `reference` (its variants agree to 1.4e-12)
+    # Reference: tests/references/cavitation_zones.py `reference` (its variants agree to 1.4e-12)
     P = n.Params(0.009798762240735013, 0.45928070098926405, -2.1485456831616023, 0.5029644828559608)
     c, h, mu = 0.7666133253853452, 0.01346267924586563, 0.15076495032123344
     s = n.solve(P, tol=1e-6, model="cavitation")
@@ -443,7 +443,7 @@ def test_small_lam_box_point_with_interior_fronts_matches_the_zone_reference():
 def test_a_front_that_is_not_moved_is_refused(monkeypatch):
     # the guard behind the moves: with them disabled the lam 27.7 scene's state (R = 24.7)
     # is refused with the diagnostics, not returned
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
 
     monkeypatch.setattr(cs, "moved_fronts", lambda *a: None)
     with pytest.raises(n.ConvergenceError, match="times what the film builds") as exc:
@@ -460,7 +460,7 @@ def test_corner_rows_are_solved_on_their_branch(monkeypatch):
     # qualify; checked against central differences of p_m along the step, not the code's
     # partials: which rows and branches, each branch equation to first order, and the
     # other rows' linearisation J dz = -r
-    from softlube.numerics import cavitation_newton as cn
+    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(2.0, 0.3, 0.4, 0.2)
     rng = np.random.default_rng(1)
@@ -509,7 +509,7 @@ def test_corner_rows_are_solved_on_their_branch(monkeypatch):
 
 # a random-box point (benchmarks/box_sweep.py --random 300 --seed 42) whose refinement
 # stalled at a Fischer-Burmeister corner, and its zone-shooting reference
-# (tests/cavitation_zone_reference.py from the solver's (c, h*); variants agree to 1.7e-13)
+# (tests/references/cavitation_zones.py from the solver's (c, h*); variants agree to 1.7e-13)
 CORNER_SCENE = n.Params(
     3571.842032509957, 0.44914595645477823, -2.333603544451803, 4.584750523620625
 )
@@ -524,8 +524,8 @@ def test_a_rupture_midpoint_at_the_corner_converges(monkeypatch):
     # mu (estimate 4.6e-8). Both without the path floor's removal (FLOOR_STEPS = 0), which
     # came later and gives this scene another start for the refinement, from which it
     # converges without the rule too
-    from softlube.numerics import cavitation_newton as cn
-    from softlube.numerics import cavitation_solver as cs
+    from softlube.numerics.solvers import cavitation as cs
+    from softlube.numerics.solvers import semismooth as cn
 
     monkeypatch.setattr(cs, "FLOOR_STEPS", 0)
     with monkeypatch.context() as mp:
@@ -545,7 +545,7 @@ def test_arclength_step_solves_the_extended_system():
     # [[J_z, dr/dbeta], [t_z, t_b]], and the tangent against J_z t_z + dr/dbeta t_b = 0
     from dataclasses import replace
 
-    from softlube.numerics import cavitation_arclength as ca
+    from softlube.numerics.solvers import cavitation_arclength as ca
 
     P = n.Params(2.0, 0.3, 0.4, 0.2)
     rng = np.random.default_rng(1)
@@ -581,8 +581,8 @@ def test_a_carried_state_beyond_the_old_ends_takes_the_far_field():
     # (far_field.pressure_tail: p ~ lam/(3x^3) on the left, max(T, p_cav) on the right with
     # theta = h*/h in a ruptured exit), not the log-linear film's constant extrapolation
     # (p = -151 at lam = 7.9e-3, numerics/NOTES.md)
-    from softlube.numerics import cavitation_newton as cn
-    from softlube.numerics.far_field import pressure_tail
+    from softlube.numerics.models.far_field import pressure_tail
+    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(1.0, 0.1, 0.5)
     x = np.linspace(-20.0, 20.0, 401)

@@ -1,6 +1,6 @@
 """The cavitating Newton answer against an independent route: pseudo-transient relaxation
 of the time-dependent Elrod-Adams equation with its own, conservative first-order
-finite-volume discretisation (tests/cavitation_relaxation_reference.py).
+finite-volume discretisation (tests/references/cavitation_relaxation.py).
 
 The relaxation's mesh scales with its spacing d0 everywhere (>= 10 cells per pattern
 period), so its error is e(d0) = a d0 + b d0^2 + ...: measured, the changes Q(d0) - Q(2 d0)
@@ -18,13 +18,13 @@ differ by far more: the old relaxation (unresolved pattern, p_0 = 0) missed (5, 
 import math
 
 import pytest
-from cavitation_relaxation_reference import relax
+from references.cavitation_relaxation import relax
 
 from softlube import numerics as n
 
-# Measured (`python tests/cavitation_relaxation_reference.py LAM ALPHA BETA 4e-3 2e-3 1e-3`,
+# Measured (`python tests/references/cavitation_relaxation.py LAM ALPHA BETA 4e-3 2e-3 1e-3`,
 # each spacing started from the previous one's state; load 2.5-3.8), against the zone reference
-# (tests/cavitation_zone_reference.py):
+# (tests/references/cavitation_zones.py):
 #   (0.05, 0.1, 0): c = 0.9115717, 0.9118981, 0.9120639; R = 0.9122296, off by 1.6e-6
 #     against the bound 5.1e-6 (h*: 9.2e-7 vs 2.7e-6; mu: 2.8e-6 vs 1.2e-5); 7 s.
 #   (0.5, 0.1, 1), the small-lam patterned scene: c = 0.3788376, 0.3751216, 0.3733639;

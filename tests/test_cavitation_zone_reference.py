@@ -1,5 +1,5 @@
 """Checks of the zone-shooting reference for the cavitation model
-(tests/cavitation_zone_reference.py) against mathematics, and of softlube's cavitation
+(tests/references/cavitation_zones.py) against mathematics, and of softlube's cavitation
 model against it (slow)."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from cavitation_zone_reference import (
+from references.cavitation_zones import (
     LOAD,
     Scene,
     Settings,

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from softlube import numerics as n
-from softlube.verification import cli
+from softlube.cli import app as cli
 
 
 def run(*args):

@@ -4,8 +4,8 @@ import json
 
 import pytest
 
-from softlube.verification.cli import main
-from softlube.verification.cli_sweep import parse_spec
+from softlube.cli import main
+from softlube.cli.sweep import parse_spec
 
 PHYS = [
     "solve",

@@ -7,11 +7,16 @@ import numpy as np
 import pytest
 
 from softlube import numerics as n
-from softlube.numerics.bordered import solve_linear
-from softlube.numerics.forces import forces
-from softlube.numerics.hermite_simpson import System, pack, residual_and_jacobian, unpack
-from softlube.numerics.mesh import make_mesh
-from softlube.numerics.newton import newton
+from softlube.numerics.discretisation.bordered import solve_linear
+from softlube.numerics.discretisation.forces import forces
+from softlube.numerics.discretisation.hermite_simpson import (
+    System,
+    pack,
+    residual_and_jacobian,
+    unpack,
+)
+from softlube.numerics.discretisation.mesh import make_mesh
+from softlube.numerics.solvers.newton import newton
 from softlube.verification.slopes import fit_slope
 
 

@@ -20,7 +20,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.optimize import brentq
 
-from softlube.numerics.dry_contact import DryContact, _extrema, _load, _patches, dry_contact
+from softlube.numerics.reduced.dry_contact import DryContact, _extrema, _load, _patches, dry_contact
 
 LOAD = 4.0 / 3.0
 

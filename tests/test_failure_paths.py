@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from softlube import numerics as n
-from softlube.numerics.arclength import arclength_continuation
-from softlube.numerics.branch import LOG_LAM, Context, solve_on
-from softlube.numerics.full_solver import _kappa, _rigid_start
-from softlube.numerics.newton import newton
+from softlube.numerics.solvers.arclength import arclength_continuation
+from softlube.numerics.solvers.branch import LOG_LAM, Context, solve_on
+from softlube.numerics.solvers.newton import newton
+from softlube.numerics.solvers.strategy import _kappa, _rigid_start
 
 
 @dataclass(frozen=True)

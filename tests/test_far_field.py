@@ -14,7 +14,7 @@ import sympy as sp
 from scipy.integrate import ode
 
 from softlube import numerics as n
-from softlube.numerics.far_field import (
+from softlube.numerics.models.far_field import (
     friction_tail,
     load_tail,
     pressure_drag_tail,
@@ -231,8 +231,8 @@ def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
 
 def test_truncation_error_below_estimate():
     """Doubling the domain changes c, h*, mu by less than the reported error estimate."""
-    from softlube.numerics.full_solver import solve_newton
     from softlube.numerics.settings import SolverSettings
+    from softlube.numerics.solvers.strategy import solve_newton
 
     params = n.Params(0.5, 0.1, 1.0)
     a = solve_newton(params, tol=1e-9, settings=SolverSettings(x_hat=30.0))

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from softlube import numerics as n
-from softlube.verification import figure_data as fd
-from softlube.verification import figure_plots as fp
-from softlube.verification import figure_profiles as fpr
-from softlube.verification.figures import FIGURES, run_figures
+from softlube.verification.figures import data as fd
+from softlube.verification.figures import plots as fp
+from softlube.verification.figures import profiles as fpr
+from softlube.verification.figures.paper import FIGURES, run_figures
 
 
 @pytest.fixture

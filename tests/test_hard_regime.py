@@ -6,9 +6,9 @@ At lam = 1e-3, alpha = 0.1, beta = 1 the branch followed down from lam = 5 passe
 cascade of folds (the exit-side gaps close one by one; the last one closes at nearly
 constant lam ~ 3.74e-3, see numerics/NOTES.md). The steady state the solver returns is
 checked against pseudo-transient relaxation on a fixed uniform mesh
-(tests/relaxation_reference.py), which uses neither continuation nor mesh adaptation.
+(tests/references/relaxation.py), which uses neither continuation nor mesh adaptation.
 
-Measured with `python tests/relaxation_reference.py 1e-3 0.1 1 0 2e-4 1e-4`: d0 = 2e-4
+Measured with `python tests/references/relaxation.py 1e-3 0.1 1 0 2e-4 1e-4`: d0 = 2e-4
 and 1e-4 give c = 0.8622465207, 0.8622465859 and h* = 0.0030934277, 0.0030934272, so the
 d0 = 1e-4 value is within |change|/15 ~ 5e-9 (c) and 1e-8 (h*) relative of its mesh limit;
 the Newton solution at tol 1e-8 differs from it by 5e-9 (c) and 9e-9 (h*). The bound 3e-8
@@ -18,7 +18,7 @@ state would differ by more than 1e-2.
 
 import numpy as np
 import pytest
-from relaxation_reference import relax
+from references.relaxation import relax
 
 from softlube import numerics as n
 

@@ -1,8 +1,8 @@
-"""Newton against an independent reference (tests/independent_reference.py: Radau
+"""Newton against an independent reference (tests/references/collocation.py: Radau
 collocation on the whole line with its own mapped ends, elements, Newton and path; it
 shares only the equations), and the honesty of Newton's error estimate against it.
 
-Measured (python tests/independent_reference.py LAM ALPHA BETA PHASE, Newton at tol
+Measured (python tests/references/collocation.py LAM ALPHA BETA PHASE, Newton at tol
 1e-6, 1e-8, 1e-10 on the panel): error/estimate = 0.92-1.15 at tol 1e-6 and 1e-8 on all
 seven panel cases, 0.26-1.09 at tol 1e-10 (where the truncation part, an overestimate by
 design, counts); the reference's own estimate (change under 1.5x finer elements and a
@@ -15,7 +15,7 @@ reference's estimate.
 import functools
 
 import pytest
-from independent_reference import reference
+from references.collocation import reference
 
 from softlube import numerics as n
 from softlube.numerics.reference_problems import PANEL

@@ -34,7 +34,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-SUBPACKAGES = ("numerics", "asymptotics", "verification")
+SUBPACKAGES = ("numerics", "asymptotics", "verification", "cli")
 # Directories that hold generated files, never sources (venvs, build output, caches).
 GENERATED = {
     ".git",
@@ -127,9 +127,11 @@ def violations(source: str, module: str, is_package: bool = False) -> list[str]:
     """The import-direction rules broken by ``source`` (the code of ``module``)."""
     forbidden = ["numerics", "asymptotics", "verification", "<dynamic>"]  # bare names
     if module.startswith("softlube.numerics"):
-        forbidden += ["softlube.verification", "softlube.asymptotics"]
+        forbidden += ["softlube.verification", "softlube.asymptotics", "softlube.cli"]
     if module.startswith("softlube.asymptotics"):
-        forbidden += ["softlube.numerics"]
+        forbidden += ["softlube.numerics", "softlube.cli"]
+    if module.startswith("softlube.verification"):
+        forbidden += ["softlube.cli"]  # the command line sits above every layer
     return sorted(
         f"{module} imports {name}"
         for name in imported_modules(source, module, is_package)
@@ -156,9 +158,19 @@ def package_modules() -> dict[str, tuple[Path, bool]]:
     "source, module, expected",
     [
         # planted bad imports: each must be flagged
-        ("from ..asymptotics import constants", "softlube.numerics.mesh", "softlube.asymptotics"),
-        ("from .. import verification", "softlube.numerics.mesh", "softlube.verification"),
-        ("import softlube.verification.cli", "softlube.numerics.mesh", "softlube.verification.cli"),
+        (
+            "from ...asymptotics import constants",
+            "softlube.numerics.discretisation.mesh",
+            "softlube.asymptotics",
+        ),
+        (
+            "from ... import verification",
+            "softlube.numerics.discretisation.mesh",
+            "softlube.verification",
+        ),
+        ("import softlube.cli.app", "softlube.numerics.discretisation.mesh", "softlube.cli.app"),
+        ("from ..cli import output", "softlube.verification.report", "softlube.cli.output"),
+        ("from ...cli.solve import run", "softlube.asymptotics.x.y", "softlube.cli.solve"),
         ("from softlube import asymptotics", "softlube.numerics", "softlube.asymptotics"),
         (
             "def f():\n    from ..numerics import solve",
@@ -166,13 +178,17 @@ def package_modules() -> dict[str, tuple[Path, bool]]:
             "softlube.numerics",
         ),
         (
-            "import importlib\nimportlib.import_module('softlube.numerics.mesh')",
+            "import importlib\nimportlib.import_module('softlube.numerics.discretisation.mesh')",
             "softlube.asymptotics",
-            "softlube.numerics.mesh",
+            "softlube.numerics.discretisation.mesh",
         ),
-        ("import numerics", "softlube.verification.cli", "numerics"),
+        ("import numerics", "softlube.cli.app", "numerics"),
         ("from asymptotics.constants import constants_table", "softlube", "asymptotics.constants"),
-        ("import importlib\nimportlib.import_module(name)", "softlube.numerics.mesh", "<dynamic>"),
+        (
+            "import importlib\nimportlib.import_module(name)",
+            "softlube.numerics.discretisation.mesh",
+            "<dynamic>",
+        ),
     ],
 )
 def test_scanner_flags_planted_bad_imports(source, module, expected):
@@ -183,10 +199,13 @@ def test_scanner_flags_planted_bad_imports(source, module, expected):
 @pytest.mark.parametrize(
     "source, module",
     [
-        ("from .params import Params\nfrom . import mesh as meshing", "softlube.numerics.newton"),
+        (
+            "from .params import Params\nfrom . import mesh as meshing",
+            "softlube.numerics.solvers.newton",
+        ),
         (
             "from ..numerics import solve\nfrom ..asymptotics import constants",
-            "softlube.verification.cli",
+            "softlube.cli.app",
         ),
         ("import importlib\nimportlib.import_module(f'.{name}', __name__)", "softlube.asymptotics"),
         ("import numpy as np\nimport sympy as sp", "softlube.asymptotics.averages"),
@@ -211,6 +230,9 @@ def test_import_direction():
 EXEMPT = {
     # loads the *pre-0.2* tree (top-level numerics) for the before/after comparison
     "benchmarks/compare_trees.py": {"imports numerics", "edits sys.path"},
+    # import the zone-shooting reference, which is test code (tests/references/, not installed)
+    "benchmarks/cavitation_box_check.py": {"edits sys.path"},
+    "benchmarks/cavitation_zone_landscape.py": {"edits sys.path"},
 }
 
 
@@ -352,14 +374,14 @@ def test_wheel_holds_only_softlube(wheel):
         "Provides-Extra: dev",
     ):
         assert line in meta.splitlines(), line
-    assert "softlube = softlube.verification.cli:main" in z.read(f"{info}entry_points.txt").decode()
+    assert "softlube = softlube.cli:main" in z.read(f"{info}entry_points.txt").decode()
 
 
 # Run in a subprocess, cwd outside the checkout: where softlube comes from, that it solves,
 # and that no bare top-level numerics/asymptotics/verification is importable.
 SMOKE = """
 import importlib.metadata, importlib.util, json, sys
-import softlube, softlube.asymptotics, softlube.verification.cli
+import softlube, softlube.asymptotics, softlube.cli.app
 s = softlube.solve(softlube.Params(1.0, 0.1, 0.0), tol=1e-6)
 print(json.dumps({
     "files": [m.__file__ for m in (softlube, softlube.numerics, softlube.asymptotics,

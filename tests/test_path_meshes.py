@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from softlube import numerics as n
-from softlube.numerics.arclength import _positive_start
-from softlube.numerics.hermite_simpson import System, pack
+from softlube.numerics.discretisation.hermite_simpson import System, pack
 from softlube.numerics.settings import DEFAULT_SETTINGS
+from softlube.numerics.solvers.arclength import _positive_start
 
 
 def test_target_mesh_has_the_full_pattern_floor():

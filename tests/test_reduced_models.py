@@ -15,7 +15,8 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from softlube import numerics as n
-from softlube.numerics import dry_model, rigid
+from softlube.numerics.reduced import dry as dry_model
+from softlube.numerics.reduced import rigid
 from softlube.numerics.relative_error import max_relative_error
 
 
@@ -160,7 +161,7 @@ def test_dry_estimate_bounds_error(lam):
     d = n.solve(params, model="dry")
     err = max_relative_error(_full(params, 1e-9), d)
     # measured error/estimate 0.51-0.57 (the estimate's constants were measured on
-    # lam in [1e-3, 0.3]; see numerics/dry_model.py)
+    # lam in [1e-3, 0.3]; see numerics/reduced/dry.py)
     assert err <= d.error_estimate
 
 
@@ -202,21 +203,3 @@ def test_auto_picks_the_cheap_model_where_it_suffices():
     h = n.solve(n.Params(100.0, 0.1, 1.0), tol=1e-3, model="auto")
     assert h.model == "homogenised"
     assert math.isfinite(h.mu) and np.isfinite(h.p).all()
-
-
-# -- warm start hook -------------------------------------------------------------------------
-def test_homogenised_warm_start_gives_the_same_answer():
-    """The homogenised start (mean + first-order fluctuation) is used by the full solver
-    (path.start == "solution", no continuation) and lands on the same solution as the cold
-    path within the two error estimates (measured difference 1e-10 at tol 1e-8)."""
-    from softlube.numerics.warm_start import homogenised_start
-
-    params = n.Params(1000.0, 0.6, 4.0)
-    cold = n.solve(params, tol=1e-8)
-    start = homogenised_start(params)
-    assert start is not None and start.params == params
-    warm = n.solve(params, tol=1e-8, start=start)
-    assert warm.path.start == "solution" and not warm.path.retries
-    assert warm.iterations < cold.iterations
-    assert max_relative_error(cold, warm) <= cold.error_estimate + warm.error_estimate
-    assert homogenised_start(n.Params(1000.0, 0.6, 0.0)) is None

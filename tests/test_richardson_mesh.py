@@ -1,5 +1,5 @@
 """The Richardson part of Newton's estimate compares the solution on its mesh with the one
-on every other node of it, |Q_n - Q_n/2|/15 (numerics/full_solver.py, step 4). The 1/15
+on every other node of it, |Q_n - Q_n/2|/15 (numerics/solvers/strategy.py, step 4). The 1/15
 is the 4th-order Richardson factor for two discretisations of the SAME problem: the coarse
 mesh must span the same domain [-X, X], so the refined mesh needs an even number of
 intervals (with an odd one, x[::2] drops x_n and the coarse problem is closed by the far

@@ -8,9 +8,9 @@ difference between its solves at RK rtol and rtol/10, Newton's a Richardson esti
 import pytest
 
 from softlube import numerics as n
+from softlube.numerics.crosscheck.shooting import solve_shooting
 from softlube.numerics.reference_problems import PAPER_PANEL
 from softlube.numerics.relative_error import max_relative_error
-from softlube.numerics.shooting import solve_shooting
 
 
 @pytest.mark.parametrize("name", ["smooth_lam0.5", "smooth_lam100"])

@@ -10,11 +10,11 @@ from flux_check import flux_defect
 from scipy.interpolate import CubicSpline
 
 from softlube import numerics as n
-from softlube.numerics.full_solver import solve_newton
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.relative_error import relative_errors
 from softlube.numerics.settings import DEFAULT_SETTINGS
-from softlube.numerics.truncation import truncation_estimate
+from softlube.numerics.solvers.strategy import solve_newton
+from softlube.numerics.solvers.truncation import truncation_estimate
 from softlube.verification.slopes import fit_slope, local_slopes
 
 
@@ -120,7 +120,7 @@ def test_newton_agrees_with_bvp(panel_solutions, key):
     """solve_bvp shares with Newton the far-field closure (numerics.far_field), the
     geometry, and its start: the Newton solution at tol 1e-4, its mesh and its domain
     (x_hat = 30). It checks the discretisation and mesh control, not the truncation or
-    the branch (tests/independent_reference.py shares only the equations)."""
+    the branch (tests/references/collocation.py shares only the equations)."""
     a = panel_solutions[key]
     b = n.solve(a.params, tol=1e-8, method="bvp")
     assert b.method == "bvp"
@@ -257,7 +257,7 @@ def test_small_lam_patterned_approaches_dry_contact():
 
 
 def test_cumulative_forces_end_on_the_totals(panel_solutions):
-    from softlube.numerics.far_field import load_tail, pressure_drag_tail, shear_tail
+    from softlube.numerics.models.far_field import load_tail, pressure_drag_tail, shear_tail
 
     s = panel_solutions["profile"]
     x, D = s.cumulative_drag()
@@ -278,7 +278,7 @@ def test_solution_does_not_depend_on_the_start_speed():
     # `box_sweep.py --random 100 --seed 7`) runs away from the target, and the solve
     # retries from the next start speed of start_speeds(); forcing lam0 = 100 takes a
     # different path. Both estimates are <= tol/2, so honest estimates differ by <= tol.
-    import softlube.numerics.full_solver as fs
+    import softlube.numerics.solvers.strategy as fs
 
     P = n.Params(0.21319166160764508, 0.4103100484857832, -5.941764955729676, 0.3185829751011517)
     assert fs.start_speeds(P)[0] == 5.0 and len(fs.start_speeds(P)) == 3
@@ -299,7 +299,7 @@ def test_a_fold_cascade_the_fine_path_cannot_pass_is_passed_on_coarser_path_mesh
     # both start speeds; the last attempt (settings.kappa_tol_path_retry) passes the folds.
     # Its answer is checked against solve_bvp's collocation of the same BVP (its start is
     # the Newton solve at tol 1e-4, whose path meshes are the coarse ones anyway). Measured:
-    # they agree to 8e-12 (c) and 1e-10 (h*); tests/relaxation_reference.py (no
+    # they agree to 8e-12 (c) and 1e-10 (h*); tests/references/relaxation.py (no
     # continuation, a fixed uniform mesh) gives c = 0.85221250119 at d0 = 1e-4.
     P = n.Params(1e-3, 0.5, 2.0)
     s = n.solve(P, tol=1e-8)

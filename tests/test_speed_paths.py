@@ -11,17 +11,17 @@ import numpy as np
 import pytest
 from scipy.linalg.lapack import dgtsv
 
-from softlube.numerics import Params, kernels
-from softlube.numerics.bordered import Jacobian, solve_linear
-from softlube.numerics.far_field import end_tails, end_terms, load_tail, pressure_tail
-from softlube.numerics.forces import (
+from softlube.numerics import Params
+from softlube.numerics.discretisation import kernels
+from softlube.numerics.discretisation.bordered import Jacobian, solve_linear
+from softlube.numerics.discretisation.forces import (
     cumulative_drag,
     cumulative_lift,
     forces,
     forces_and_cumulative,
     friction,
 )
-from softlube.numerics.hermite_simpson import (
+from softlube.numerics.discretisation.hermite_simpson import (
     System,
     evaluate,
     evaluate_arrays,
@@ -30,8 +30,9 @@ from softlube.numerics.hermite_simpson import (
     min_film,
     pack,
 )
-from softlube.numerics.newton import newton
-from softlube.numerics.truncation import extension_nodes
+from softlube.numerics.models.far_field import end_tails, end_terms, load_tail, pressure_tail
+from softlube.numerics.solvers.newton import newton
+from softlube.numerics.solvers.truncation import extension_nodes
 
 PARAMS = Params(0.5, 0.1, 1.0, 0.3)
 

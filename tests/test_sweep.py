@@ -12,8 +12,8 @@ import time
 import pytest
 
 from softlube import numerics as n
-from softlube.numerics import sweep as sw
-from softlube.numerics.sweep_store import SweepStore, verify
+from softlube.numerics.sweeps import sweep as sw
+from softlube.numerics.sweeps.store import SweepStore, verify
 
 # patterned points cost 0.05-0.15 s each at tol 1e-6 (measured), so a 12-point sweep runs ~1 s
 KILL_GRID = dict(lam=[0.05, 0.1, 0.2, 0.5, 1.0, 2.0], alpha=[0.1], beta=[1.0, 1.5])
@@ -208,7 +208,7 @@ def test_dask_client_works_unchanged():
 
 _KILL_SCRIPT = textwrap.dedent("""
     import sys
-    from softlube.numerics.sweep import sweep
+    from softlube.numerics.sweeps.sweep import sweep
     sweep({grid!r}, store=sys.argv[1], tol=1e-6, workers=int(sys.argv[2]), progress=False)
 """)
 

@@ -1,4 +1,4 @@
-"""The error estimate covers the far-field truncation (numerics/truncation.py).
+"""The error estimate covers the far-field truncation (numerics/solvers/truncation.py).
 
 The truth here is the same discrete problem on a much wider domain: a tol-1e-10 solution
 on |x| <= 90 w (w = sqrt(max(1, |c| + |beta|/2))) restricted to |x| <= x_hat w and
@@ -11,13 +11,13 @@ import pytest
 from domain_check import restricted
 
 from softlube import numerics as n
-from softlube.numerics.branch import half_width
-from softlube.numerics.full_solver import solve_newton
-from softlube.numerics.hermite_simpson import System, pack
+from softlube.numerics.discretisation.hermite_simpson import System, pack
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.relative_error import relative_errors
 from softlube.numerics.settings import DEFAULT_SETTINGS
-from softlube.numerics.truncation import truncation_estimate
+from softlube.numerics.solvers.branch import half_width
+from softlube.numerics.solvers.strategy import solve_newton
+from softlube.numerics.solvers.truncation import truncation_estimate
 
 
 @pytest.mark.parametrize("name", list(PANEL))

@@ -12,12 +12,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from softlube.verification import CheckRecord, checks, fit_series, fit_slope, local_slopes
-from softlube.verification.cli import main
+from softlube.cli import main
+from softlube.verification import CheckRecord, checks_of, fit_series, fit_slope, local_slopes
 from softlube.verification.reference_table import check_solver, load_table, softlube_solver
 from softlube.verification.report import find_fits, table
 
-QUICK = list(checks("quick"))
+QUICK = list(checks_of("quick"))
 
 
 # ----------------------------------------------------------------------------- fits
@@ -102,12 +102,12 @@ def test_quick_group_is_registered():
         "mesh_order_bvp",
         "eps2_D2_small_ahat",
     } <= set(QUICK)
-    assert set(QUICK) < set(checks("full"))
+    assert set(QUICK) < set(checks_of("full"))
 
 
 @pytest.mark.parametrize("name", QUICK)
 def test_quick_check_passes(name):
-    rec = checks("quick")[name]()
+    rec = checks_of("quick")[name]()
     assert rec.name == name
     assert rec.passed, (
         f"{name}: expected {rec.expected_value}, measured {rec.measured}, "
@@ -223,7 +223,7 @@ def cheap_box(draw):
 @settings(deadline=None, max_examples=6)
 @given(cheap_box())
 def test_mirror_along_a_different_path_agrees(params):
-    from softlube.verification.checks_parity import mirror_pair
+    from softlube.verification.checks.parity import mirror_pair
 
     m = mirror_pair(params, tol_a=1e-8, tol_b=1e-7)
     assert m["distinct"] or params.beta == 0
@@ -236,10 +236,10 @@ def test_fixed_mesh_hooks_keep_the_discretisation():
     """solve_bvp_on_mesh keeps the mesh and solves Newton's discrete equations on it (Lobatto
     IIIA 3-stage = Hermite-Simpson); shoot_at_rtol's error shrinks with rtol."""
     from softlube.numerics import Params, solve
-    from softlube.numerics.bvp_solver import solve_bvp_on_mesh
-    from softlube.numerics.fixed_mesh import newton_on_mesh
-    from softlube.numerics.shooting import shoot_at_rtol
-    from softlube.verification.checks_mesh import sinh_mesh, subdivide
+    from softlube.numerics.crosscheck.bvp import solve_bvp_on_mesh
+    from softlube.numerics.crosscheck.fixed_mesh import newton_on_mesh
+    from softlube.numerics.crosscheck.shooting import shoot_at_rtol
+    from softlube.verification.checks.mesh_order import sinh_mesh, subdivide
 
     params = Params(2.0, 0.1, 0.0)
     start = solve(params, tol=1e-6)

@@ -13,7 +13,7 @@ slopes              fit_slope (log-log least squares with the standard error), f
                     local_slopes: the one fitting helper of checks and tests.
 solves              the cached full solves the checks share.
 derived             the derived constants, from the asymptotics' disk-cached table.
-registry            check(name, group) decorator, checks(group), run(group, only, progress).
+registry            check(name, group) decorator, checks_of(group), run(group, only, progress).
 checks_parity       exact (beta, phase) -> (-beta, phase + pi); odd part ~ e^{-pi/ahat}; even slope 2.
 checks_limits       D0 = 2 pi, L0 = 3 pi/8, D2, L2 (small and finite ahat), D1, L1 from full solutions.
 checks_slopes       large-lam 4/7, 5/7, 13/448; small-lam lam^(1/2) prefactors; dry scalings.
@@ -30,21 +30,21 @@ cli_output          table output.
 
 Example::
 
-    from softlube.verification import run, check_solver
+    from . import run, check_solver
     records = run("quick")
     assert all(r.passed for r in records)
 """
 
 from .records import VERDICTS, CheckRecord
 from .reference_table import check_solver, load_table
-from .registry import checks, run
+from .registry import checks_of, run
 from .slopes import fit_series, fit_slope, local_slopes
 
 __all__ = [
     "VERDICTS",
     "CheckRecord",
     "check_solver",
-    "checks",
+    "checks_of",
     "fit_series",
     "fit_slope",
     "load_table",

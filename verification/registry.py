@@ -1,6 +1,6 @@
 """The registry of checks: name -> (group, function), and the runner.
 
-A check is a function of no arguments returning a :class:`~.records.CheckRecord`. Groups:
+A check is a function of no arguments returning a :class:`~softlube.verification.records.CheckRecord`. Groups:
 ``quick`` (the whole group runs in well under a minute on 2 cores) and ``full`` (everything;
 the full group includes the quick one). The check modules register themselves on import;
 :func:`checks` imports them.
@@ -14,19 +14,19 @@ from collections.abc import Callable
 
 from .records import CheckRecord
 
-__all__ = ["GROUPS", "check", "checks", "run", "run_one"]
+__all__ = ["GROUPS", "check", "checks_of", "run", "run_one"]
 
 GROUPS = ("quick", "full")
 _REGISTRY: dict[str, tuple[str, Callable[[], CheckRecord]]] = {}
 # the order of the report: the measuring checks, then the paper's claims built on them
 _MODULE_ORDER = (
-    "checks_parity",
-    "checks_limits",
-    "checks_slopes",
-    "checks_mesh",
-    "checks_agreement",
-    "checks_friction",
-    "checks_claims",
+    "parity",
+    "limits",
+    "exponents",
+    "mesh_order",
+    "agreement",
+    "friction",
+    "claims",
 )
 
 
@@ -45,19 +45,19 @@ def check(name: str, group: str = "full"):
     return deco
 
 
-def checks(group: str = "full") -> dict[str, Callable[[], CheckRecord]]:
+def checks_of(group: str = "full") -> dict[str, Callable[[], CheckRecord]]:
     """The checks of ``group`` in registration order ('full' includes 'quick')."""
     if group not in GROUPS:
         raise ValueError(f"group must be one of {GROUPS}, got {group!r}")
     # importing the check modules registers their checks (in this order)
-    from . import (  # noqa: F401
-        checks_agreement,
-        checks_claims,
-        checks_friction,
-        checks_limits,
-        checks_mesh,
-        checks_parity,
-        checks_slopes,
+    from .checks import (  # noqa: F401
+        agreement,
+        claims,
+        exponents,
+        friction,
+        limits,
+        mesh_order,
+        parity,
     )
 
     def rank(item):
@@ -97,7 +97,7 @@ def run(
     progress: Callable[[str], None] | None = None,
 ) -> list[CheckRecord]:
     """Run the checks of ``group`` (or just the names in ``only``); return the records."""
-    table = checks("full" if only else group)
+    table = checks_of("full" if only else group)
     if only:
         unknown = [n for n in only if n not in table]
         if unknown:

@@ -1,0 +1,207 @@
+"""``softlube solve --physical``: a real contact in SI units (and a Stribeck curve).
+
+Maps the SI inputs to (lam, alpha, beta) with :mod:`softlube.physical` (lam = 32 eta v R^2/
+(L ell^2), alpha = a/ell, beta = 2Rb/ell^2, ell = (3LRK/2)^(1/3), K = l_s(1-2nu)/(2G(1-nu))),
+solves, and adds the dimensional outputs (friction coefficient, friction force per length,
+minimum, central and flux film thickness, penetration depth, contact half-length, peak
+pressure). ``--speeds SPEC`` solves a list of speeds as one continuation line through
+:func:`softlube.sweep` (a Stribeck curve: friction coefficient against speed). Stretched
+modelling assumptions are reported on stderr (and under "warnings" in --json).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import warnings
+
+from .output import json_line
+
+__all__ = ["add_arguments", "run", "with_physical"]
+
+_QUANTITIES = (
+    ("radius", "cylinder radius R [m]"),
+    ("load", "load per unit length L [N/m]"),
+    ("viscosity", "liquid viscosity eta [Pa s]"),
+    ("speed", "sliding speed v [m/s]"),
+    ("thickness", "coating thickness l_s [m]"),
+    ("shear_modulus", "coating shear modulus G [Pa]"),
+    ("poisson", "coating Poisson ratio nu, in [0, 0.5)"),
+    ("amplitude", "pattern cosine amplitude b/2 [m] (default 0: smooth)"),
+    ("wavelength", "pattern wavelength 2a [m] (needed with --amplitude)"),
+)
+
+
+def add_arguments(ap) -> None:
+    """Add --physical and the SI quantities to the ``solve`` parser."""
+    g = ap.add_argument_group(
+        "physical units (with --physical; --lam/--alpha/--beta are then computed, not read)"
+    )
+    g.add_argument(
+        "--physical",
+        action="store_true",
+        help="read the contact in SI units and add dimensional outputs",
+    )
+    for name, text in _QUANTITIES:
+        g.add_argument(
+            f"--{name.replace('_', '-')}",
+            dest=f"si_{name}",
+            type=float,
+            default=None,
+            metavar="X",
+            help=text,
+        )
+    g.add_argument(
+        "--speeds",
+        default=None,
+        metavar="SPEC",
+        help="several speeds [m/s] (a value, a,b,c or start:stop:num[log]): a "
+        "Stribeck curve, solved as one continuation line",
+    )
+    g.add_argument(
+        "--store",
+        default=None,
+        metavar="DIR",
+        help="with --speeds: keep the results in this sweep store (resumable)",
+    )
+
+
+def with_physical(add_solve_arguments, run_solve):
+    """(add_arguments, run) of ``solve`` extended by --physical: the solve options plus the SI
+    ones; runs :func:`run` when --physical is given, else ``run_solve``."""
+
+    def add(ap):
+        add_solve_arguments(ap)
+        add_arguments(ap)
+
+    def dispatch(a):
+        return run(a) if a.physical else run_solve(a)
+
+    return add, dispatch
+
+
+def _contact(a, speed):
+    from ..numerics.physical import Contact
+
+    kw = {}
+    for name, _ in _QUANTITIES:
+        v = speed if name == "speed" else getattr(a, f"si_{name}")
+        if v is None and name not in ("amplitude", "wavelength"):
+            flag = "--speed or --speeds" if name == "speed" else f"--{name.replace('_', '-')}"
+            raise ValueError(f"{flag} is required with --physical")
+        if v is not None:
+            kw[name] = v
+    kw["phase"] = getattr(a, "phase", 0.0) or 0.0
+    return Contact(**kw)
+
+
+def _issues(contact) -> list[str]:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return contact.validity_issues()
+
+
+def run(a) -> int:
+    from .sweep import parse_spec
+
+    if a.speeds is None:
+        return _run_one(a, _contact(a, a.si_speed))
+    speeds = parse_spec(a.speeds, "--speeds")
+    return _run_stribeck(a, [_contact(a, v) for v in speeds])
+
+
+def _run_one(a, contact) -> int:
+    from ..numerics import solve
+    from ..numerics.physical import dimensional
+
+    issues = _issues(contact)
+    for m in issues:
+        print(f"softlube: warning: {m}", file=sys.stderr)
+    params = contact.params(warn=False)
+    sol = solve(params, tol=a.tol, method=a.method)
+    if getattr(a, "profile", None):
+        from .. import __version__
+        from .output import check_profile_path, write_profile
+
+        write_profile(check_profile_path(a.profile), sol, version=__version__)
+    scales = contact.scales()
+    dim = dimensional(sol, scales)
+    d = {
+        **sol.to_dict(),
+        **dim.to_dict(),
+        **scales.to_dict(),
+        "contact": contact.to_dict(),
+        "warnings": issues,
+    }
+    if a.json:
+        print(json_line(d))
+    else:
+        rows = [
+            ("lam", params.lam),
+            ("alpha", params.alpha),
+            ("beta", params.beta),
+            ("mu 2R/ell", sol.mu),
+            *dim.to_dict().items(),
+            ("pressure_scale_Pa", scales.pressure),
+            ("error_estimate", sol.error_estimate),
+        ]
+        w = max(len(k) for k, _ in rows)
+        print("\n".join(f"{k:<{w}}  {v:.6g}" for k, v in rows))
+    return 0
+
+
+def _run_stribeck(a, contacts) -> int:
+    from ..numerics.physical import dimensional, dimensional_from_scalars
+    from ..numerics.sweeps.sweep import sweep
+
+    issues = sorted({m for c in contacts for m in _issues(c)})
+    for m in issues:
+        print(f"softlube: warning: {m}", file=sys.stderr)
+    params = [c.params(warn=False) for c in contacts]
+    r = sweep(
+        params,
+        store=a.store,
+        tol=a.tol,
+        method=a.method,
+        workers=1,
+        keep_solutions=True,
+        progress=False,
+    )
+    scales = contacts[0].scales()
+    out = []
+    for c, p in zip(contacts, params, strict=True):
+        sol = r.solutions.get(p)
+        rec = next(x for x in r.records if x["params"] == p.to_dict())
+        row = {"speed_m_per_s": c.speed, **rec["params"], "status": rec["status"]}
+        if sol is not None:
+            row.update(mu=sol.mu, **dimensional(sol, scales).to_dict())
+        elif rec["status"] == "ok":  # from the store: its scalars
+            res = rec["result"]
+            row.update(mu=res["mu"], **dimensional_from_scalars(res, scales).to_dict())
+        else:
+            row["error"] = rec["error"]["message"]
+        out.append(row)
+    if a.json:
+        print(
+            json.dumps(
+                {
+                    "contact": contacts[0].to_dict(),
+                    **scales.to_dict(),
+                    "points": out,
+                    "warnings": issues,
+                }
+            )
+        )
+    else:
+        keys = (
+            "speed_m_per_s",
+            "lam",
+            "friction_coefficient",
+            "friction_force_N_per_m",
+            "min_film_thickness_m",
+            "flux_film_thickness_m",
+        )
+        print("  ".join(f"{k:>22}" for k in keys))
+        for row in out:
+            print("  ".join(f"{row.get(k, float('nan')):>22.6g}" for k in keys))
+    return 3 if r.failed else 0

@@ -1,0 +1,186 @@
+"""``softlube solve``: the full fixed-load problem at one parameter point (the default command).
+
+Solves p' = lam (h - h*)/h^3, h = p + x^2 + (beta/2) cos(pi x/alpha + phase) - c,
+p(+-inf) = 0, int p dx = 4/3 with :func:`softlube.solve`, and prints c, h*, mu (the rescaled
+friction coefficient mu 2R/ell), the load and the diagnostics, as a table or one JSON object;
+``--profile FILE`` also writes x, p, h and the cumulative drag and lift (see ``cli_output``).
+Failures are raised (ValueError, ConvergenceError) and mapped to exit codes by ``cli.main``.
+"""
+
+from __future__ import annotations
+
+import logging
+
+from .output import PROFILE_FORMATS, check_profile_path, format_table, json_line, write_profile
+
+__all__ = ["DEFAULTS", "add_arguments", "run"]
+
+log = logging.getLogger(__name__)
+
+# the paper's profile case (its figure of profiles at lam = 0.5, alpha = 0.1, beta = 1)
+DEFAULTS = {"lam": 0.5, "alpha": 0.1, "beta": 1.0, "phase": 0.0, "tol": 1e-8, "method": "newton"}
+
+DESCRIPTION = """\
+Solve the full fixed-load problem (full-Sommerfeld: negative pressures kept) at one point,
+in the toolkit's dimensionless variables:
+
+    p' = lam (h - h*)/h^3,   h = p + x^2 + (beta/2) cos(pi x/alpha + phase) - c,
+    p(+-inf) = 0,            int p dx = 4/3,
+
+lengths in units of ell = (3 L R K/2)^(1/3), heights in ell^2/(2R), pressure in 3L/(4 ell).
+Prints the penetration depth c, the flux height h*, mu = the rescaled friction coefficient
+mu 2R/ell = (3/4) drag, the load (4/3) and the diagnostics (error_estimate: the largest
+relative error over c, h*, mu). With no arguments, `softlube` runs this command on the
+paper's profile case lam=0.5, alpha=0.1, beta=1."""
+
+
+def add_arguments(ap) -> None:
+    from ..numerics import METHODS
+
+    ap.add_argument(
+        "--lam",
+        type=float,
+        default=DEFAULTS["lam"],
+        metavar="L",
+        help="speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0",
+    )
+    ap.add_argument(
+        "--alpha",
+        type=float,
+        default=DEFAULTS["alpha"],
+        metavar="A",
+        help="pattern half-wavelength a/ell; any finite alpha > 0",
+    )
+    ap.add_argument(
+        "--beta",
+        type=float,
+        default=DEFAULTS["beta"],
+        metavar="B",
+        help="pattern amplitude 2Rb/ell^2; any finite real (beta < 0 is the "
+        "pattern shifted by half a period)",
+    )
+    ap.add_argument(
+        "--phase",
+        type=float,
+        default=DEFAULTS["phase"],
+        metavar="F",
+        help="pattern phase, (beta/2) cos(pi x/alpha + phase); any finite real",
+    )
+    ap.add_argument(
+        "--method",
+        default=DEFAULTS["method"],
+        choices=METHODS,
+        help="newton: adaptive Hermite-Simpson + Newton with continuation; "
+        "bvp: scipy solve_bvp, an independent cross-check; shooting: the "
+        "paper's RK45 shooting, a (slow) baseline",
+    )
+    from ..numerics.solve import MODELS, OWN_SOLVER_MODELS, REDUCED_MODELS
+
+    ap.add_argument(
+        "--model",
+        default="full",
+        choices=[*MODELS, *OWN_SOLVER_MODELS, *REDUCED_MODELS, "auto"],
+        help="full: Reynolds + Winkler + load (full Sommerfeld, the paper's "
+        "model); cavitation: mass-conserving Elrod-Adams cavitation at "
+        "--p-cav (smooth cylinders only so far); rigid (lam >= 13.7), "
+        "homogenised (two-scale), dry (smooth, lam <= 0.3): reduced models "
+        "whose error_estimate is the model's own error; auto: the cheapest "
+        "model with estimate <= tol (the notes say which and why)",
+    )
+    ap.add_argument(
+        "--p-cav",
+        type=float,
+        default=0.0,
+        metavar="P",
+        dest="p_cav",
+        help="cavitation pressure of --model cavitation, in the toolkit's pressure "
+        "scale 3L/(4 ell); any finite P <= 0 (0: the ambient pressure)",
+    )
+    ap.add_argument(
+        "--tol",
+        type=float,
+        default=DEFAULTS["tol"],
+        metavar="T",
+        help="target relative accuracy of c, h*, mu; in [1e-12, 1e-2]",
+    )
+    ap.add_argument(
+        "--json",
+        action="store_true",
+        help="print ONE JSON object (lam, alpha, beta, phase, model, method, c, "
+        "h_star, mu, load, error_estimate, nodes, iterations, wall_s, ...) "
+        "instead of a table",
+    )
+    ap.add_argument(
+        "--profile",
+        metavar="FILE",
+        default=None,
+        help="also write x, p, h, cumulative drag and cumulative lift at the "
+        f"nodes; the format is chosen by the extension: "
+        f"{' (CSV with a header) or '.join(PROFILE_FORMATS)} (numpy arrays "
+        "x, p, h, cumulative_drag, cumulative_lift + metadata)",
+    )
+
+
+TABLE_KEYS = (
+    "lam",
+    "alpha",
+    "beta",
+    "phase",
+    "model",
+    "method",
+    "c",
+    "h_star",
+    "mu",
+    "load",
+    "drag",
+    "drag_shear",
+    "drag_pressure",
+    "error_estimate",
+    "nodes",
+    "iterations",
+    "wall_s",
+)
+
+
+def run(a) -> int:
+    from .. import __version__
+    from .. import numerics as n
+
+    profile = check_profile_path(a.profile) if a.profile is not None else None
+    params = n.Params(a.lam, a.alpha, a.beta, a.phase)
+    log.info(
+        "solving lam=%g alpha=%g beta=%g phase=%g (method %s, tol %g)",
+        params.lam,
+        params.alpha,
+        params.beta,
+        params.phase,
+        a.method,
+        a.tol,
+    )
+    extra = {} if a.model == "full" else {"model": a.model}  # the default call is unchanged
+    if a.p_cav != 0.0:
+        extra["p_cav"] = a.p_cav
+    sol = n.solve(params, tol=a.tol, method=a.method, **extra)
+    if profile is not None and sol.cumulative_drag_values is None:
+        raise ValueError(
+            f"--profile: model {sol.model!r} gives no cumulative drag and lift "
+            "profile; use --model full"
+        )
+    log.info(
+        "solved in %.2f s: %d nodes, %d Newton iterations, error estimate %.2e",
+        sol.wall_s,
+        sol.nodes,
+        sol.iterations,
+        sol.error_estimate,
+    )
+    if profile is not None:
+        write_profile(profile, sol, version=__version__)
+        log.info("profile (%d nodes) written to %s", sol.x.size, profile)
+    d = sol.to_dict()
+    if a.json:
+        print(json_line(d))
+    else:
+        print(format_table([(k, d[k]) for k in TABLE_KEYS]))
+        for note in sol.notes:
+            print(f"note  {note}")
+    return 0

@@ -1,0 +1,150 @@
+"""Damped Newton iteration on a discrete system.
+
+Each step solves J dz = -r with the system's own linear solve (for the Hermite-Simpson
+system the O(n) bordered tridiagonal solve), then cuts the step so that the state stays
+admissible (h > 0 at nodes and Hermite midpoints) and the residual decreases
+(backtracking: |r(z + t dz)| <= (1 - sigma t) |r(z)|). Convergence is declared on the
+system's scaled step size.
+
+The system is any object with ``residual(z, jacobian=True) -> (r, J)``,
+``admissible(z) -> bool``, ``solve(J, rhs)``, ``step_size(dz, z) -> float`` and ``params``
+(see :class:`~softlube.numerics.discretisation.hermite_simpson.System`): Newton knows no physics. A system may also offer
+``trial(z) -> (r, state)`` ((None, None) where z is not admissible) and
+``jacobian(state) -> J``: then the admissibility check, the trial residual of the line search
+and the Jacobian at the accepted point share one evaluation (the same iterates as without).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ConvergenceError
+from ..settings import DEFAULT_SETTINGS, SolverSettings
+
+__all__ = ["NewtonResult", "newton"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class NewtonResult:
+    """The converged state z, the iterations taken, the final residual max-norm and the
+    last scaled step."""
+
+    z: np.ndarray
+    iterations: int
+    residual: float
+    step: float
+
+
+def newton(
+    system,
+    z0: np.ndarray,
+    *,
+    step_tol: float | None = None,
+    max_iter: int | None = None,
+    stage: str = "newton",
+    settings: SolverSettings = DEFAULT_SETTINGS,
+) -> NewtonResult:
+    """Solve r(z) = 0 from z0. Raises ConvergenceError with diagnostics on failure.
+
+    ``step_tol`` and ``max_iter`` default to ``settings.newton_step_tol`` and
+    ``settings.newton_max_iter``."""
+    step_tol = settings.newton_step_tol if step_tol is None else step_tol
+    max_iter = settings.newton_max_iter if max_iter is None else max_iter
+    sigma, t_min = settings.line_search_decrease, settings.line_search_min
+    params = system.params
+    z = z0.copy()
+    if hasattr(system, "trial"):
+        trial, jacobian = system.trial, system.jacobian
+    else:
+        trial, jacobian = _Trial(system), _jacobian
+    r, state = trial(z)
+    if r is None:
+        raise ConvergenceError("initial guess has h <= 0", params=params.to_dict(), stage=stage)
+    J = jacobian(state)
+    rnorm = np.abs(r).max()
+    step = np.inf
+    for it in range(1, max_iter + 1):
+        try:
+            dz = system.solve(J, -r)
+        except (np.linalg.LinAlgError, ValueError) as exc:
+            raise ConvergenceError(
+                f"singular Jacobian ({exc})",
+                residual=rnorm,
+                iterations=it,
+                params=params.to_dict(),
+                stage=stage,
+            ) from None
+        if not np.all(np.isfinite(dz)):
+            raise ConvergenceError(
+                "non-finite Newton step",
+                residual=rnorm,
+                iterations=it,
+                params=params.to_dict(),
+                stage=stage,
+            )
+        t = 1.0
+        full = system.step_size(dz, z)
+        log.debug("%s: iteration %d, residual %.3e, step %.3e", stage, it, rnorm, full)
+        if full < 1e3 * step_tol:  # at rounding level the residual need not decrease
+            z = z + dz
+            r, J = system.residual(z)
+            rnorm = np.abs(r).max()
+            if full < step_tol or it == max_iter:
+                return NewtonResult(z=z, iterations=it, residual=rnorm, step=full)
+            continue
+        while True:
+            z_try = z + t * dz
+            with np.errstate(all="ignore"):
+                r_try, state = trial(z_try)
+                ok = r_try is not None
+                if ok:
+                    rn_try = np.abs(r_try).max()
+                    ok = np.isfinite(rn_try) and (
+                        rn_try <= (1.0 - sigma * t) * rnorm or rn_try < settings.line_search_floor
+                    )
+            if ok:
+                break
+            t *= 0.5
+            if t < t_min:
+                raise ConvergenceError(
+                    f"line search failed (step cut below {t_min:g})",
+                    residual=rnorm,
+                    iterations=it,
+                    params=params.to_dict(),
+                    stage=stage,
+                )
+        step = t * system.step_size(dz, z)
+        z = z_try
+        r, J, rnorm = r_try, jacobian(state), rn_try
+        if t == 1.0 and step < step_tol:
+            return NewtonResult(z=z, iterations=it, residual=rnorm, step=step)
+    raise ConvergenceError(
+        f"no convergence in {max_iter} Newton iterations (last step {step:.2e})",
+        residual=rnorm,
+        iterations=max_iter,
+        params=params.to_dict(),
+        stage=stage,
+    )
+
+
+class _Trial:
+    """trial(z) for a system without one, as Newton evaluated it before: admissible(z),
+    then the residual alone; the Jacobian is evaluated at the accepted point."""
+
+    def __init__(self, system):
+        self.system = system
+
+    def __call__(self, z):
+        if not self.system.admissible(z):
+            return None, None
+        return self.system.residual(z, jacobian=False)[0], (self.system, z)
+
+
+def _jacobian(state):
+    system, z = state
+    return system.residual(z)[1]
