@@ -1,12 +1,20 @@
 """Same answers, same speed? Two source trees of softlube solved case by case in one run.
 
-    python benchmarks/compare_trees.py --before DIR [--after DIR] [--cases grid,paper,random]
-                                       [--n-random 40] [--seed 0] [--tol 1e-8] [--repeat 1]
+    python benchmarks/compare_trees.py --before TREE [--after TREE]
+                                       [--cases paper,grid,random,table,panel]
+                                       [--model full] [--p-cav 0] [--n-random 40] [--seed 0]
+                                       [--tol 1e-8] [--repeat 1]
                                        [--out results/compare_trees.jsonl]
 
-DIR is a checkout of softlube (e.g. `git worktree add ../before <commit>`): either the
-layout with top-level packages (`import numerics`, before 0.2) or the current one (the
-checkout root is the package `softlube`). --after defaults to this checkout. Each tree
+TREE is a checkout of softlube or a git revision of this repository (e.g. ``098e1f7``,
+``main``): a revision is exported once with ``git archive`` into results/trees/<commit>.
+A checkout has either the layout with top-level packages (`import numerics`, before 0.2)
+or the current one (the checkout root is the package `softlube`, whatever the folders
+inside it). --after defaults to this checkout. The cases: ``paper``
+(reference_problems.PAPER_PANEL), ``grid`` (the 126-scene BOX_GRID), ``random``
+(random_box(--n-random, --seed)), ``table`` (SOLVE_TABLE, the issue-2 table), ``panel``
+(PANEL); ``--model`` and ``--p-cav`` are passed to ``solve`` (a tree that has not the
+model fails every case). Each tree
 runs in its own worker process; the two solve each case one after the other, alternating
 which goes first, so the machine's load falls on both alike; with --repeat K each side
 solves each case K times (alternating) and the smallest CPU time is kept. Finished rows are appended
@@ -27,6 +35,7 @@ import json
 import multiprocessing
 import os
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -54,12 +63,15 @@ def _load_tree(root: str):
     _NUMERICS.solve(_NUMERICS.Params(5.0, 0.1, 0.0), tol=1e-6)
 
 
-def _solve(case, tol):
+def _solve(case, tol, model="full", p_cav=0.0):
     n = _NUMERICS
+    kwargs = {} if model == "full" else {"model": model}
+    if p_cav != 0.0:
+        kwargs["p_cav"] = p_cav
     t0, c0 = time.perf_counter(), time.process_time()
     try:
-        s = n.solve(n.Params(*case), tol=tol)
-    except n.ConvergenceError as exc:
+        s = n.solve(n.Params(*case), tol=tol, **kwargs)
+    except (n.ConvergenceError, ValueError) as exc:
         return {
             "ok": False,
             "error": str(exc)[:200],
@@ -81,8 +93,17 @@ def _solve(case, tol):
 
 
 def _cases(names, n_random=40, seed=0):
-    from softlube.numerics.reference_problems import BOX_GRID, PAPER_PANEL, random_box
+    from softlube.numerics.reference_problems import (
+        BOX_GRID,
+        PANEL,
+        PAPER_PANEL,
+        SOLVE_TABLE,
+        random_box,
+    )
 
+    unknown = set(names) - {"paper", "grid", "random", "table", "panel"}
+    if unknown:
+        raise SystemExit(f"--cases: unknown case sets {sorted(unknown)}")
     out = []
     if "paper" in names:
         out += [("paper", k, p) for k, p in PAPER_PANEL.items()]
@@ -90,7 +111,35 @@ def _cases(names, n_random=40, seed=0):
         out += [("grid", f"{p.lam:g},{p.alpha:g},{p.beta:g},{p.phase:g}", p) for p in BOX_GRID]
     if "random" in names:
         out += [("random", f"{seed}:{i}", p) for i, p in enumerate(random_box(n_random, seed))]
+    if "table" in names:
+        out += [("table", f"{p.lam:g},{p.alpha:g},{p.beta:g}", p) for p in SOLVE_TABLE]
+    if "panel" in names:
+        out += [("panel", k, p) for k, p in PANEL.items()]
     return out
+
+
+def _tree(spec: str, repo: Path) -> str:
+    """A checkout directory as given, or the git revision ``spec`` of ``repo`` exported
+    (once) into results/trees/<commit>."""
+    if Path(spec).is_dir():
+        return spec
+    try:
+        sha = subprocess.run(
+            ["git", "-C", str(repo), "rev-parse", "--verify", spec + "^{commit}"],
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout.strip()
+    except subprocess.CalledProcessError:
+        raise SystemExit(f"{spec!r} is neither a directory nor a git revision of {repo}") from None
+    dest = Path("results/trees") / sha
+    if not (dest / "__init__.py").exists() and not (dest / "numerics").is_dir():
+        dest.mkdir(parents=True, exist_ok=True)
+        archive = subprocess.run(
+            ["git", "-C", str(repo), "archive", sha], check=True, capture_output=True
+        ).stdout
+        subprocess.run(["tar", "-x", "-C", str(dest)], input=archive, check=True)
+    return str(dest)
 
 
 def _rel(a, b):
@@ -100,19 +149,27 @@ def _rel(a, b):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--before", required=True, help="checkout of the reference tree")
+    here = Path(__file__).resolve().parent.parent
+    ap.add_argument(
+        "--before", required=True, help="checkout or git revision of the reference tree"
+    )
     ap.add_argument(
         "--after",
-        default=str(Path(__file__).resolve().parent.parent),
-        help="checkout of the tree under test (default: this one)",
+        default=str(here),
+        help="checkout or git revision of the tree under test (default: this checkout)",
     )
-    ap.add_argument("--cases", default="paper,grid", help="comma list of: paper, grid, random")
+    ap.add_argument(
+        "--cases", default="paper,grid", help="comma list of: paper, grid, random, table, panel"
+    )
+    ap.add_argument("--model", default="full", help="solve(model=...) on both sides")
+    ap.add_argument("--p-cav", type=float, default=0.0, help="solve(p_cav=...) (cavitation)")
     ap.add_argument("--n-random", type=int, default=40, help="random-box scenes (cases random)")
     ap.add_argument("--seed", type=int, default=0, help="random_box seed (cases random)")
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--repeat", type=int, default=1, help="solves per case and side (min time)")
     ap.add_argument("--out", default="results/compare_trees.jsonl")
     a = ap.parse_args(argv)
+    before, after = _tree(a.before, here), _tree(a.after, here)
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     done = {}
@@ -120,13 +177,18 @@ def main(argv=None):
         for line in out.read_text().splitlines():
             if line.strip():
                 r = json.loads(line)
-                done[(r["set"], r["name"])] = r
+                if (r.get("model", "full"), r.get("p_cav", 0.0), r.get("tol")) == (
+                    a.model,
+                    a.p_cav,
+                    a.tol,
+                ):
+                    done[(r["set"], r["name"])] = r
     # spawned, not forked: a forked worker inherits this process's modules, and _cases has
     # imported softlube (this checkout) here, so both sides would run the same tree
     spawn = multiprocessing.get_context("spawn")
     pools = {
         side: cf.ProcessPoolExecutor(1, mp_context=spawn, initializer=_load_tree, initargs=(root,))
-        for side, root in (("before", a.before), ("after", a.after))
+        for side, root in (("before", before), ("after", after))
     }
     try:
         for i, (group, name, p) in enumerate(_cases(a.cases.split(","), a.n_random, a.seed)):
@@ -134,10 +196,17 @@ def main(argv=None):
                 continue
             case = (p.lam, p.alpha, p.beta, p.phase)
             order = ("before", "after") if i % 2 == 0 else ("after", "before")
-            row = {"set": group, "name": name, "params": list(case)}
+            row = {
+                "set": group,
+                "name": name,
+                "params": list(case),
+                "model": a.model,
+                "p_cav": a.p_cav,
+                "tol": a.tol,
+            }
             for _ in range(a.repeat):
                 for side in order:
-                    r = pools[side].submit(_solve, case, a.tol).result()
+                    r = pools[side].submit(_solve, case, a.tol, a.model, a.p_cav).result()
                     if side not in row or r["cpu_s"] < row[side]["cpu_s"]:
                         row[side] = r
             with out.open("a") as fh:

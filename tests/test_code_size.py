@@ -1,0 +1,133 @@
+"""Functions of one job, modules of one concept: no function in the package over
+MAX_FUNCTION_LINES lines, no module over MAX_MODULE_LINES lines.
+
+The package is what the wheel installs: the root ``__init__``/``__main__`` and the folders
+asymptotics, numerics, verification and cli. A function's length is its span in the source
+from its first decorator to its last line (docstring included); a nested function counts
+in its own right and inside its parent. The allowlists name today's offenders with the
+reason each is still long; an entry that no longer exceeds its limit fails the test too, so
+the lists only shrink.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import softlube
+
+MAX_FUNCTION_LINES = 80
+MAX_MODULE_LINES = 400
+PACKAGE_DIRS = ("asymptotics", "numerics", "verification", "cli")
+ROOT = Path(softlube.__file__).resolve().parent
+
+#: (module path relative to the package root, function name) -> why it is still long
+LONG_FUNCTIONS = {
+    ("numerics/discretisation/cavitation_rows.py", "residual_and_jacobian"): (
+        "cavitation rows: the strategy helper splits it (issue 21 item 2)"
+    ),
+    (
+        "numerics/solve.py",
+        "solve",
+    ): "the dispatch: the strategy helper's model registry replaces it",
+    ("numerics/solvers/arclength.py", "arclength_continuation"): (
+        "solvers: the strategy helper splits it with the shared strategy"
+    ),
+    ("numerics/solvers/cavitation.py", "_continue"): (
+        "the cavitation solver's own continuation: replaced by the shared strategy's hooks"
+    ),
+    ("numerics/solvers/cavitation.py", "solve_cavitation"): (
+        "the cavitation solver's own strategy: replaced by the shared strategy's hooks"
+    ),
+    ("numerics/solvers/cavitation_arclength.py", "arclength_beta"): (
+        "the cavitation arclength: replaced by the shared arclength (strategy helper)"
+    ),
+    ("numerics/solvers/newton.py", "newton"): "solvers: the strategy helper splits it",
+    ("numerics/solvers/semismooth.py", "interpolate"): (
+        "cavitation: the strategy helper splits it"
+    ),
+    ("numerics/solvers/strategy.py", "solve_newton"): (
+        "the strategy: the strategy helper splits it into start/path/retries/refine/estimate"
+    ),
+    ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
+    ("verification/figures/data.py", "large_lambda"): "figures: the docs helper splits it",
+    ("cli/solve.py", "add_arguments"): "the CLI: the docs helper splits it",
+    ("numerics/reduced/dry_contact.py", "dry_contact"): "the exact dry contact: split next",
+}
+
+#: module path relative to the package root -> why it is still long
+LONG_MODULES = {
+    "numerics/crosscheck/shooting.py": "the shooting baseline: split next",
+    "numerics/solvers/cavitation.py": "the cavitation solver: the strategy helper splits it",
+    "numerics/solvers/semismooth.py": "cavitation: the strategy helper splits it",
+    "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",
+    "verification/checks/exponents.py": "verification checks: the tests helper splits it",
+    "verification/checks/friction.py": "verification checks: the tests helper splits it",
+    "verification/figures/data.py": "figures: the docs helper splits it",
+}
+
+
+def _modules():
+    yield from (ROOT / name for name in ("__init__.py", "__main__.py") if (ROOT / name).exists())
+    for folder in PACKAGE_DIRS:
+        yield from sorted((ROOT / folder).rglob("*.py"))
+
+
+def _function_spans(tree: ast.AST):
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            first = min([node.lineno, *(d.lineno for d in node.decorator_list)])
+            yield node.name, node.lineno, node.end_lineno - first + 1
+
+
+def measure():
+    """(long functions {(path, name): (line, length)}, long modules {path: lines})."""
+    functions, modules = {}, {}
+    for path in _modules():
+        rel = path.relative_to(ROOT).as_posix()
+        source = path.read_text(encoding="utf-8")
+        lines = len(source.splitlines())
+        if lines > MAX_MODULE_LINES:
+            modules[rel] = lines
+        for name, line, length in _function_spans(ast.parse(source, filename=str(path))):
+            if length > MAX_FUNCTION_LINES:
+                key = (rel, name)
+                functions[key] = max(
+                    functions.get(key, (line, 0)), (line, length), key=lambda t: t[1]
+                )
+    return functions, modules
+
+
+def test_the_scan_sees_the_package():
+    names = {p.relative_to(ROOT).as_posix() for p in _modules()}
+    assert "numerics/solve.py" in names and "cli/app.py" in names, sorted(names)[:10]
+    assert not any(n.startswith(("tests/", "benchmarks/")) for n in names)
+
+
+def test_the_scan_measures_spans():
+    tree = ast.parse("@dec\ndef f(x):\n    '''doc'''\n\n    return x\n\n\ndef g():\n    pass\n")
+    assert {name: length for name, _, length in _function_spans(tree)} == {"f": 5, "g": 2}
+
+
+def _listing(rows) -> str:
+    return "; ".join(rows)
+
+
+def test_no_function_over_the_limit():
+    functions, _ = measure()
+    new = sorted((k, v) for k, v in functions.items() if k not in LONG_FUNCTIONS)
+    rows = [f"{p}:{line} {n} ({length} lines)" for (p, n), (line, length) in new]
+    assert not new, f"functions over {MAX_FUNCTION_LINES} lines (split them): {_listing(rows)}"
+    stale = sorted(k for k in LONG_FUNCTIONS if k not in functions)
+    assert not stale, (
+        f"no longer over {MAX_FUNCTION_LINES} lines: remove from LONG_FUNCTIONS: {stale}"
+    )
+
+
+def test_no_module_over_the_limit():
+    _, modules = measure()
+    new = sorted((k, v) for k, v in modules.items() if k not in LONG_MODULES)
+    rows = [f"{p} ({n} lines)" for p, n in new]
+    assert not new, f"modules over {MAX_MODULE_LINES} lines (split them): {_listing(rows)}"
+    stale = sorted(k for k in LONG_MODULES if k not in modules)
+    assert not stale, f"no longer over {MAX_MODULE_LINES} lines: remove from LONG_MODULES: {stale}"
