@@ -2,6 +2,7 @@
 
     python benchmarks/compare_trees.py --before TREE [--after TREE]
                                        [--cases paper,grid,random,table,panel]
+                                       [--scenes "lam,alpha,beta[,phase];..."]
                                        [--model full] [--p-cav 0] [--n-random 40] [--seed 0]
                                        [--tol 1e-8] [--repeat 1]
                                        [--out results/compare_trees.jsonl]
@@ -13,7 +14,7 @@ or the current one (the checkout root is the package `softlube`, whatever the fo
 inside it). --after defaults to this checkout. The cases: ``paper``
 (reference_problems.PAPER_PANEL), ``grid`` (the 126-scene BOX_GRID), ``random``
 (random_box(--n-random, --seed)), ``table`` (SOLVE_TABLE, the issue-2 table), ``panel``
-(PANEL); ``--model`` and ``--p-cav`` are passed to ``solve`` (a tree that has not the
+(PANEL); ``--scenes`` adds the listed ones (set ``scenes``); ``--model`` and ``--p-cav`` are passed to ``solve`` (a tree that has not the
 model fails every case). Each tree
 runs in its own worker process; the two solve each case one after the other, alternating
 which goes first, so the machine's load falls on both alike; with --repeat K each side
@@ -161,6 +162,9 @@ def main(argv=None):
     ap.add_argument(
         "--cases", default="paper,grid", help="comma list of: paper, grid, random, table, panel"
     )
+    ap.add_argument(
+        "--scenes", default="", help='extra scenes "lam,alpha,beta[,phase];..." (set scenes)'
+    )
     ap.add_argument("--model", default="full", help="solve(model=...) on both sides")
     ap.add_argument("--p-cav", type=float, default=0.0, help="solve(p_cav=...) (cavitation)")
     ap.add_argument("--n-random", type=int, default=40, help="random-box scenes (cases random)")
@@ -191,10 +195,16 @@ def main(argv=None):
         for side, root in (("before", before), ("after", after))
     }
     try:
-        for i, (group, name, p) in enumerate(_cases(a.cases.split(","), a.n_random, a.seed)):
+        cases = _cases([c for c in a.cases.split(",") if c], a.n_random, a.seed)
+        cases += [("scenes", s.strip(), s) for s in a.scenes.split(";") if s.strip()]
+        for i, (group, name, p) in enumerate(cases):
             if (group, name) in done:
                 continue
-            case = (p.lam, p.alpha, p.beta, p.phase)
+            case = (
+                tuple(float(v) for v in p.split(","))
+                if isinstance(p, str)
+                else (p.lam, p.alpha, p.beta, p.phase)
+            )
             order = ("before", "after") if i % 2 == 0 else ("after", "before")
             row = {
                 "set": group,
@@ -245,10 +255,16 @@ def main(argv=None):
             for r in g
         ]
         ratio_est = max(d / e for d, e in zip(diffs, est, strict=True))
+        est_change = max(
+            abs(r["after"]["error_estimate"] - r["before"]["error_estimate"])
+            / r["before"]["error_estimate"]
+            for r in g
+        )
         print(
             f"{group}: {len(g)} cases, max relative difference over (c, h*, mu) "
             f"{max(diffs):.2e} (largest difference/(sum of the two estimates) "
-            f"{ratio_est:.2f}); identical iteration counts {same_iters}/{len(g)}; CPU-time "
+            f"{ratio_est:.2f}; largest relative change of error_estimate {est_change:.2e}); "
+            f"identical iteration counts {same_iters}/{len(g)}; CPU-time "
             f"ratio after/before median {statistics.median(ratios):.3f}, "
             f"quartiles {ratios[len(ratios) // 4]:.3f}-{ratios[3 * len(ratios) // 4]:.3f}, "
             f"total {ta:.1f} s / {tb:.1f} s = {ta / tb:.3f}"
