@@ -136,8 +136,8 @@ MUTANTS = [
     (
         "model_wall",
         "numerics/models/full_sommerfeld.py",
-        "return lam * (2.0 / (3.0 * h) - H / (2.0 * h * h))",
-        "return lam * (2.0 / (3.0 * h) - H / (2.5 * h * h))",
+        "return params.lam * (2.0 / (3.0 * h) - H / (2.0 * h * h))",
+        "return params.lam * (2.0 / (3.0 * h) - H / (2.5 * h * h))",
         CORE,
         "wall-form drag integrand",
     ),
@@ -151,7 +151,7 @@ MUTANTS = [
     ),
     (
         "model_surface",
-        "numerics/models/full_sommerfeld.py",
+        "numerics/models/geometry.py",
         "return x * x + 0.5 * params.beta * np.cos(params.k * x + params.phase)",
         "return x * x + 0.5 * params.beta * np.cos(params.k * x - params.phase)",
         CORE,
@@ -160,15 +160,15 @@ MUTANTS = [
     # -- discretisation -----------------------------------------------------------------
     (
         "hs_mid",
-        "numerics/discretisation/hermite_simpson.py",
-        "pm = 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 8.0",
-        "pm = 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 6.0",
+        "numerics/discretisation/interval.py",
+        "return 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 8.0",
+        "return 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 6.0",
         CORE,
         "Hermite midpoint coefficient",
     ),
     (
         "hs_load",
-        "numerics/discretisation/hermite_simpson.py",
+        "numerics/discretisation/interval.py",
         "d * d * (FL - FR) / 12.0",
         "d * d * (FL - FR) / 10.0",
         CORE,
@@ -176,19 +176,11 @@ MUTANTS = [
     ),
     (
         "hs_simpson",
-        "numerics/discretisation/hermite_simpson.py",
-        "d * (FL + 4.0 * Fm + FR) / 6.0",
-        "d * (FL + 2.0 * Fm + FR) / 4.0",
+        "numerics/discretisation/interval.py",
+        "return mesh.d * (fL + 4.0 * fm + fR) / 6.0",
+        "return mesh.d * (fL + 2.0 * fm + fR) / 4.0",
         CORE,
-        "collocation weights (order 4 -> 2)",
-    ),
-    (
-        "forces_simpson",
-        "numerics/discretisation/forces.py",
-        "return mesh.d * (L + 4.0 * M + R) / 6.0",
-        "return mesh.d * (L + 2.0 * M + R) / 4.0",
-        CORE,
-        "force quadrature (order 4 -> 2)",
+        "Simpson weights of the array rows and the force integrals, one function (order 4 -> 2)",
     ),
     (
         "forces_mu",

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from softlube.numerics.models.full_sommerfeld import surface
+from softlube.numerics.models.geometry import surface
 
 
 def flux_defect(sol, t=0.25):

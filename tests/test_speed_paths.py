@@ -63,7 +63,7 @@ def test_trial_refuses_exactly_the_inadmissible_states():
         zz = z.copy()
         zz[0:-1:2] += shift
         ok = system.trial(zz)[0] is not None
-        assert ok == system.admissible(zz) == (min_film(system.mesh, zz, PARAMS.lam) > 0)
+        assert ok == system.admissible(zz) == (min_film(system.mesh, zz, PARAMS) > 0)
         seen.add(ok)
     assert seen == {True, False}  # both outcomes were exercised
 

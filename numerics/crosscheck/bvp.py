@@ -62,18 +62,17 @@ def _system(params: Params, model: Model, xa: float, xb: float, pg, dpg, Lg):
     """y = (p - pg(x), Lam - Lg(x)) with Lg' = pg: only the (small) departures from a
     reference are states, so collocation residuals are not swamped by rounding in
     differences of O(1) values on tiny intervals."""
-    lam = params.lam
 
     def film(x, y, c):
         return model.film(y[0] + pg(x), model.surface(x, params), c)
 
     def fun(x, y, k):
         c, H = k
-        return np.vstack([model.flux(film(x, y, c), H, lam)[0] - dpg(x), y[0]])
+        return np.vstack([model.flux(film(x, y, c), H, params)[0] - dpg(x), y[0]])
 
     def fun_jac(x, y, k):
         c, H = k
-        _, Fh, FH = model.flux(film(x, y, c), H, lam)
+        _, Fh, FH = model.flux(film(x, y, c), H, params)
         n = x.size
         dfdy = np.zeros((2, 2, n))
         dfdy[0, 0] = Fh
@@ -116,7 +115,6 @@ def _forces(sol, c, H, params: Params, model: Model, pg):
     sol_p = sol.sol
     xm = 0.5 * (x[:-1] + x[1:])
     d = np.diff(x)
-    lam = params.lam
 
     def tri(f):
         return d * (f(x[:-1]) + 4 * f(xm) + f(x[1:])) / 6.0
@@ -127,8 +125,8 @@ def _forces(sol, c, H, params: Params, model: Model, pg):
     def hfun(t):
         return model.film(pfun(t), model.surface(t, params), c)
 
-    wall = tri(lambda t: model.wall_drag(hfun(t), H, lam)).sum()
-    shear_i = tri(lambda t: model.shear_drag(hfun(t), H, lam))
+    wall = tri(lambda t: model.wall_drag(hfun(t), H, params)).sum()
+    shear_i = tri(lambda t: model.shear_drag(hfun(t), H, params))
     pres_i = tri(lambda t: -model.surface_slope(t, params) * pfun(t))
     lift_i = tri(pfun)
     a, b = x[0], x[-1]

@@ -57,7 +57,8 @@ from ..models.far_field import (
     pressure_tail,
     shear_tail,
 )
-from ..models.full_sommerfeld import FULL_SOMMERFELD, surface
+from ..models.full_sommerfeld import FULL_SOMMERFELD
+from ..models.geometry import surface
 from ..params import Params
 from ..reduced.dry_contact import dry_contact
 from ..settings import DEFAULT_SETTINGS

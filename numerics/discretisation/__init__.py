@@ -2,6 +2,8 @@
 
 mesh
     the nodes, widths, midpoints and the surface g there.
+interval
+    the Hermite-Simpson interval formula, once: midpoint, Simpson row, Hermite load.
 hermite_simpson
     the 4th-order Hermite-Simpson rows of a model, the bordered Jacobian, :class:`System`.
 kernels

@@ -24,7 +24,8 @@ import numpy as np
 from ..errors import ConvergenceError
 from ..params import Params
 from ..settings import SolverSettings
-from .hermite_simpson import System, interval_values, pack, unpack
+from .hermite_simpson import System, pack, unpack
+from .interval import interval_values
 
 __all__ = [
     "NODE_CAP_STAGE",
@@ -42,7 +43,7 @@ def _merged(system: System, z: np.ndarray):
     """Nodes and midpoints interleaved, with F (= p') and p there. Shapes (2n+1,)."""
     mesh = system.mesh
     p, c, H = unpack(z)
-    v = interval_values(mesh, p, c, H, system.params.lam, system.model)
+    v = interval_values(mesh, p, c, H, system.params, system.model)
     n = mesh.d.size
     y = np.empty(2 * n + 1)
     F = np.empty(2 * n + 1)
@@ -176,7 +177,7 @@ def interpolate_solution(
     cc, HH = c[0], H[0]
     x = mesh.x
     h = model.film(p, mesh.g, cc)
-    F = model.flux(h, HH, params.lam)[0]
+    F = model.flux(h, HH, params)[0]
     i = np.clip(np.searchsorted(x, x_new, side="right") - 1, 0, x.size - 2)
     d = x[i + 1] - x[i]
     t = (x_new - x[i]) / d

@@ -51,7 +51,8 @@ import numpy as np
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..models.model import Model
 from ..params import Params
-from .hermite_simpson import hermite_load, interval_values, unpack
+from .hermite_simpson import unpack
+from .interval import hermite_load, interval_values, simpson
 from .mesh import Mesh
 
 __all__ = [
@@ -78,16 +79,15 @@ class Forces:
 def _integrands(mesh: Mesh, z: np.ndarray, params: Params, model: Model):
     """Node, midpoint and right-node values of the wall, shear and pressure-drag integrands
     and of p, and the Hermite load per interval."""
-    lam = params.lam
     p, c, H = unpack(z)
-    v = interval_values(mesh, p, c, H, lam, model)
+    v = interval_values(mesh, p, c, H, params, model)
     Hl = H[:-1]
 
     def wall(h):
-        return model.wall_drag(h, Hl, lam)
+        return model.wall_drag(h, Hl, params)
 
     def shear(h):
-        return model.shear_drag(h, Hl, lam)
+        return model.shear_drag(h, Hl, params)
 
     slope = model.surface_slope
     sL, sR = slope(mesh.x[:-1], params), slope(mesh.x[1:], params)
@@ -102,8 +102,7 @@ def _integrands(mesh: Mesh, z: np.ndarray, params: Params, model: Model):
 
 
 def _simpson(mesh, triple):
-    L, M, R = triple
-    return mesh.d * (L + 4.0 * M + R) / 6.0
+    return simpson(mesh, *triple)
 
 
 def forces(
@@ -132,12 +131,11 @@ def forces(
 def friction(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD) -> float:
     """mu = 3 D/4 alone (wall form and its tail, as :func:`forces`), without the
     cylinder-form parts and the lift: what the error estimates compare."""
-    lam = params.lam
     p, H = z[0:-1:2], z[1:-1:2]
     cc = z[-1]
-    v = interval_values(mesh, p, np.full(p.size, cc), H, lam, model)
+    v = interval_values(mesh, p, np.full(p.size, cc), H, params, model)
     Hl = H[:-1]
-    wall = [model.wall_drag(v[k], Hl, lam) for k in ("hL", "hm", "hR")]
+    wall = [model.wall_drag(v[k], Hl, params) for k in ("hL", "hm", "hR")]
     drag = _simpson(mesh, wall).sum() + model.friction_tail(mesh.x[0], mesh.x[-1], cc, H[0], params)
     return 0.75 * float(drag)
 

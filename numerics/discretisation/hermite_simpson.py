@@ -8,9 +8,10 @@ with boundary conditions p(x_0) = T(x_0; c, h*), p(x_n) = T(x_n; c, h*) and the 
 
     sum_i Q_i + W_tail(c, h*) = 4/3,
 
-where F, T and W_tail come from the model (:mod:`softlube.numerics.models.full_sommerfeld` by default: the
-flux law and the far-field series of :mod:`softlube.numerics.models.far_field`). On each
-interval [x_i, x_{i+1}] of width d_i the Hermite-Simpson equations are
+where F, T and W_tail come from the model (:mod:`softlube.numerics.models.full_sommerfeld`
+by default: the flux law and the far-field series of
+:mod:`softlube.numerics.models.far_field`). On each interval [x_i, x_{i+1}] of width d_i
+the Hermite-Simpson equations are (:mod:`softlube.numerics.discretisation.interval`)
 
     p_m  = (p_i + p_{i+1})/2 + d_i (F_i - F_{i+1})/8,
     p_{i+1} - p_i = d_i (F_i + 4 F_m + F_{i+1})/6,
@@ -32,13 +33,14 @@ with core rows [BC left, (HS_0, h*_1 - h*_0), ..., (HS_{n-1}, h*_n - h*_{n-1}), 
     ...
     BC_R : . . . . x x
 
-The bordered solve (:mod:`softlube.numerics.discretisation.bordered`) costs O(n) per Newton step. :class:`System` bundles
-a mesh, the parameters and the model: it is what Newton and continuation solve.
+The bordered solve (:mod:`softlube.numerics.discretisation.bordered`) costs O(n) per
+Newton step. :class:`System` bundles a mesh, the parameters and the model: it is what
+Newton and continuation solve, for every model whose unknowns are (p, h*, c).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -48,6 +50,7 @@ from ..models.model import Model
 from ..params import Params
 from . import kernels
 from .bordered import Jacobian, solve_linear
+from .interval import hermite_load, interval_values, min_film, simpson
 from .mesh import Mesh, make_mesh
 
 __all__ = [
@@ -56,11 +59,8 @@ __all__ = [
     "compiled",
     "evaluate",
     "evaluate_arrays",
-    "hermite_load",
-    "interval_values",
     "jacobian_arrays",
     "jacobian_of",
-    "min_film",
     "pack",
     "residual_and_jacobian",
     "unpack",
@@ -84,82 +84,36 @@ def unpack(z: np.ndarray):
     return p, c, H
 
 
-def interval_values(mesh: Mesh, p, c, H, lam, model: Model = FULL_SOMMERFELD):
-    """Film thickness and F at left/right nodes and midpoints of each interval.
-
-    Every interval uses the c, h* copies of its left node.
-
-    Returns
-    -------
-    dict of ndarrays, shape (n,) each: hL, hR, hm, FL, FR, Fm, FhL, FhR, Fhm, FHL, FHR, FHm, pm
-    """
-    d = mesh.d
-    cl, Hl = c[:-1], H[:-1]
-    hL = model.film(p[:-1], mesh.g[:-1], cl)
-    hR = model.film(p[1:], mesh.g[1:], cl)
-    FL, FhL, FHL = model.flux(hL, Hl, lam)
-    FR, FhR, FHR = model.flux(hR, Hl, lam)
-    pm = 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 8.0
-    hm = model.film(pm, mesh.gm, cl)
-    Fm, Fhm, FHm = model.flux(hm, Hl, lam)
-    return {
-        "hL": hL,
-        "hR": hR,
-        "hm": hm,
-        "FL": FL,
-        "FR": FR,
-        "Fm": Fm,
-        "FhL": FhL,
-        "FhR": FhR,
-        "Fhm": Fhm,
-        "FHL": FHL,
-        "FHR": FHR,
-        "FHm": FHm,
-        "pm": pm,
-    }
-
-
-def hermite_load(mesh: Mesh, p, FL, FR):
-    """Q_i = d_i (p_i + p_{i+1})/2 + d_i^2 (F_i - F_{i+1})/12: the exact integral of the
-    cubic Hermite interpolant of p over each interval, shape (n,)."""
-    d = mesh.d
-    return d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0
-
-
-def min_film(mesh: Mesh, z: np.ndarray, lam: float, model: Model = FULL_SOMMERFELD) -> float:
-    """Smallest film thickness over nodes and Hermite midpoints."""
-    p, _, H = unpack(z)
-    cc = z[-1]
-    hL = model.film(p[:-1], mesh.g[:-1], cc)
-    hR = model.film(p[1:], mesh.g[1:], cc)
-    hmin = min(hL.min(), hR.min())
-    if not hmin > 0.0:
-        return hmin
-    FL = model.flux(hL, H[:-1], lam)[0]
-    FR = model.flux(hR, H[:-1], lam)[0]
-    pm = 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 8.0
-    return min(hmin, model.film(pm, mesh.gm, cc).min())
-
-
 @dataclass(frozen=True)
 class System:
     """The discrete fixed-load problem on one mesh at one parameter point: what Newton and
-    continuation solve. ``at(params)`` and ``on(x)`` give the same system elsewhere."""
+    continuation solve. ``at(params)`` and ``on(x)`` give the same system elsewhere.
+
+    ``ends`` holds what the far-field closure computes from the domain's ends and the
+    pattern alone (:class:`softlube.numerics.models.far_field.EndTerms`), for a model whose
+    rows run compiled (:func:`compiled`; None otherwise): computed when the system is built,
+    shared by the systems of :meth:`at` while the pattern is unchanged."""
 
     mesh: Mesh
     params: Params
     model: Model = FULL_SOMMERFELD
+    ends: far_field.EndTerms | None = field(default=None, compare=False, repr=False)
+
+    def __post_init__(self):
+        if self.ends is None and compiled(self.model):
+            x = self.mesh.x
+            object.__setattr__(self, "ends", far_field.end_terms(x[0], x[-1], self.params))
 
     @classmethod
     def build(cls, x, params: Params, model: Model = FULL_SOMMERFELD) -> System:
         return cls(make_mesh(x, params, model), params, model)
 
     def at(self, params: Params) -> System:
-        """The same mesh nodes at other parameters (the surface is re-evaluated when the
-        pattern changes; it does not depend on lam)."""
+        """The same mesh nodes at other parameters (the surface and the end terms are
+        re-evaluated when the pattern changes; they do not depend on lam)."""
         p0 = self.params
         if (params.alpha, params.beta, params.phase) == (p0.alpha, p0.beta, p0.phase):
-            return System(self.mesh, params, self.model)
+            return System(self.mesh, params, self.model, self.ends)
         return System.build(self.mesh.x, params, self.model)
 
     def on(self, x) -> System:
@@ -168,17 +122,19 @@ class System:
 
     def residual(self, z, jacobian: bool = True):
         """(r, J): residual, shape like z, and the bordered Jacobian (None if not asked)."""
-        return residual_and_jacobian(self.mesh, z, self.params, jacobian, self.model)
+        ev = evaluate(self.mesh, z, self.params, self.model, self.ends)
+        return ev.r, (jacobian_of(ev) if jacobian else None)
 
     def admissible(self, z) -> bool:
-        """h > 0 at every node and Hermite midpoint."""
-        return bool(min_film(self.mesh, z, self.params.lam, self.model) > 0.0)
+        """h above the model's film floor (h > 0) at every node and Hermite midpoint."""
+        floor = self.model.film_floor(self.params)
+        return bool(min_film(self.mesh, z, self.params, self.model) > floor)
 
     def trial(self, z):
-        """(r, state) at z if z is admissible (h > 0 at nodes and midpoints), else
-        (None, None); ``jacobian(state)`` is the Jacobian there without re-evaluating."""
-        ev = evaluate(self.mesh, z, self.params, self.model)
-        if not ev.h_min > 0.0:
+        """(r, state) at z if z is admissible (:meth:`admissible`), else (None, None);
+        ``jacobian(state)`` is the Jacobian there without re-evaluating."""
+        ev = evaluate(self.mesh, z, self.params, self.model, self.ends)
+        if not ev.h_min > self.model.film_floor(self.params):
             return None, None
         return ev.r, ev
 
@@ -208,9 +164,9 @@ def residual_and_jacobian(
     mesh: Mesh, z: np.ndarray, params: Params, jacobian: bool = True, model: Model = FULL_SOMMERFELD
 ):
     """Residual r(z), shape (2n+3,) ordered like z (core rows, then the load), and the
-    bordered :class:`~softlube.numerics.discretisation.bordered.Jacobian` (None when ``jacobian`` is False)."""
-    ev = evaluate(mesh, z, params, model)
-    return ev.r, (jacobian_of(ev) if jacobian else None)
+    bordered :class:`~softlube.numerics.discretisation.bordered.Jacobian` (None when
+    ``jacobian`` is False): :meth:`System.residual` of the system on ``mesh``."""
+    return System(mesh, params, model).residual(z, jacobian)
 
 
 @dataclass(frozen=True)
@@ -241,25 +197,32 @@ def compiled(model: Model) -> bool:
     )
 
 
-def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD):
+def evaluate(
+    mesh: Mesh,
+    z: np.ndarray,
+    params: Params,
+    model: Model = FULL_SOMMERFELD,
+    ends: far_field.EndTerms | None = None,
+):
     """The residual r(z) and the smallest film over nodes and Hermite midpoints, as an
     :class:`Evaluation` (:func:`jacobian_of` assembles the Jacobian from it). The
-    full-Sommerfeld rows run compiled (:func:`softlube.numerics.discretisation.kernels.hs_rows`, the same floating-point
-    operations as :func:`evaluate_arrays`, which serves any other model)."""
+    full-Sommerfeld rows run compiled (:func:`softlube.numerics.discretisation.kernels.hs_rows`,
+    the same floating-point operations as :func:`evaluate_arrays`, which serves any other
+    model), with the far-field end terms ``ends`` of the domain and pattern (computed here
+    when not given)."""
     if not compiled(model):
         return evaluate_arrays(mesh, z, params, model)
+    if ends is None:
+        ends = far_field.end_terms(mesh.x[0], mesh.x[-1], params)
     lam = params.lam
     z = np.ascontiguousarray(z, dtype=float)
     n = mesh.d.size
     cc = z[-1]
     r = np.empty(2 * n + 3)
     h_min, qsum = kernels.hs_rows(mesh.d, mesh.g, mesh.gm, z, lam, r, np.empty(n))
-    pattern = (params.beta, params.alpha, params.phase)
-    if mesh.ends is None or mesh.ends[0] != pattern:
-        mesh.ends = (pattern, far_field.end_terms(mesh.x[0], mesh.x[-1], params))
     with np.errstate(all="ignore"):
         (T0, T0c, T0h), (Tn, Tnc, Tnh), (W, Wc, Wh) = far_field.end_tails(
-            mesh.ends[1], cc, z[1], z[-2], params
+            ends, cc, z[1], z[-2], params
         )
         r[0] = z[0] - T0
         r[2 * n + 1] = z[-3] - Tn
@@ -277,14 +240,12 @@ def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMM
 
 def evaluate_arrays(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD):
     """:func:`evaluate` by numpy array expressions over the model's film and flux laws."""
-    lam = params.lam
     p, H = z[0:-1:2], z[1:-1:2]  # unpack without the broadcast view of c (a hot path)
     cc = z[-1]
     nn = p.size
     n = nn - 1
-    d = mesh.d
     with np.errstate(all="ignore"):  # an inadmissible trial (h <= 0) is refused by h_min
-        v = interval_values(mesh, p, np.full(nn, cc), H, lam, model)
+        v = interval_values(mesh, p, np.full(nn, cc), H, params, model)
         FL, FR, Fm = v["FL"], v["FR"], v["Fm"]
         h_min = min(v["hL"].min(), v["hR"].min(), v["hm"].min())
         r = np.empty(2 * nn + 1)
@@ -294,7 +255,7 @@ def evaluate_arrays(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FU
         W, Wc, Wh = model.load_tail(x0, xn, cc, H[-1], params)
         Q = hermite_load(mesh, p, FL, FR)
         r[0] = p[0] - T0
-        r[1 : 2 * n + 1 : 2] = p[1:] - p[:-1] - d * (FL + 4.0 * Fm + FR) / 6.0
+        r[1 : 2 * n + 1 : 2] = p[1:] - p[:-1] - simpson(mesh, FL, Fm, FR)
         r[2 : 2 * n + 2 : 2] = H[1:] - H[:-1]
         r[2 * n + 1] = p[-1] - Tn
         r[-1] = Q.sum() + W - model.load

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from ..models.full_sommerfeld import FULL_SOMMERFELD
@@ -11,19 +13,20 @@ from ..params import Params
 __all__ = ["Mesh", "make_mesh"]
 
 
+@dataclass(frozen=True, eq=False, slots=True)
 class Mesh:
-    """Nodes x (shape (n+1,)), interval widths d and midpoints xm (shape (n,)), and the
-    cylinder profile g at the nodes and gm at the midpoints."""
+    """Nodes x (shape (n+1,)), the model's surface g at the nodes and gm at the midpoints
+    (shape (n,)); the interval widths d and midpoints xm (shape (n,)) follow from x."""
 
-    __slots__ = ("d", "ends", "g", "gm", "x", "xm")
+    x: np.ndarray
+    g: np.ndarray
+    gm: np.ndarray
+    d: np.ndarray = field(init=False, repr=False)
+    xm: np.ndarray = field(init=False, repr=False)
 
-    def __init__(self, x: np.ndarray, g: np.ndarray, gm: np.ndarray):
-        self.x = x
-        self.d = np.diff(x)
-        self.xm = 0.5 * (x[:-1] + x[1:])
-        self.g = g
-        self.gm = gm
-        self.ends = None  # (pattern, far_field.EndTerms) cached by hermite_simpson.evaluate
+    def __post_init__(self):
+        object.__setattr__(self, "d", np.diff(self.x))
+        object.__setattr__(self, "xm", 0.5 * (self.x[:-1] + self.x[1:]))
 
 
 def make_mesh(x, params: Params, model: Model = FULL_SOMMERFELD) -> Mesh:

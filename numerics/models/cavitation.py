@@ -177,7 +177,7 @@ def right_tails(x_n: float, c: float, H: float, params: Params, p_cav: float) ->
             "shear": shear_tail(None, x_r, c, H, params),
             "pressure": pressure_drag_tail(None, x_r, c, H, params),
         }
-        from .full_sommerfeld import surface
+        from .geometry import surface
 
         p_top = -p_cav * float(
             surface(np.array([x_r]), params)[0] - surface(np.array([x_n]), params)[0]

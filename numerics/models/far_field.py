@@ -18,7 +18,9 @@ against a SymPy expansion in the tests.
 Tails of the load and friction integrals follow by integrating the series term by term:
 with G_n(x) = x^(1-n)/(1-n), int_{x_R}^inf x^-n dx + int_{-inf}^{x_L} x^-n dx
 = G_n(x_L) - G_n(x_R); odd powers cancel on a symmetric domain. Passing ``None`` for one
-end gives the tail on the other side only.
+end gives the tail on the other side only. The ``mean_`` tails are the non-oscillatory
+(pattern-averaged) parts alone: the closure of the homogenised model, whose mean pressure
+carries no pattern.
 """
 
 from __future__ import annotations
@@ -33,6 +35,8 @@ __all__ = [
     "end_terms",
     "friction_tail",
     "load_tail",
+    "mean_load_tail",
+    "mean_pressure_tail",
     "pressure_coefficients",
     "pressure_drag_tail",
     "pressure_tail",
@@ -71,13 +75,9 @@ def pressure_coefficients(c: float, h_star: float, params: Params):
     return a, da_dc, da_dh
 
 
-def pressure_tail(x: float, c: float, h_star: float, params: Params):
-    """Far-field pressure p(x) and its partial derivatives (dp/dc, dp/dh*).
-
-    Returns
-    -------
-    p, dp_dc, dp_dh : float
-    """
+def mean_pressure_tail(x: float, c: float, h_star: float, params: Params):
+    """The non-oscillatory part sum_n a_n x^-n of the far-field pressure and its partial
+    derivatives (dp/dc, dp/dh*) (x a float or an array)."""
     a, da_dc, da_dh = pressure_coefficients(c, h_star, params)
     u = 1.0 / x
     un = {n: u**n for n in a}  # the powers once (a hot path: twice per residual)
@@ -88,19 +88,38 @@ def pressure_tail(x: float, c: float, h_star: float, params: Params):
         dp_dc = dp_dc + v * un[n]
     for n, v in da_dh.items():
         dp_dh = dp_dh + v * un[n]
+    return p, dp_dc, dp_dh
+
+
+def pressure_tail(x: float, c: float, h_star: float, params: Params):
+    """Far-field pressure p(x) and its partial derivatives (dp/dc, dp/dh*) (x a float or
+    an array).
+
+    Returns
+    -------
+    p, dp_dc, dp_dh : float
+    """
+    p, dp_dc, dp_dh = mean_pressure_tail(x, c, h_star, params)
     lam, beta = params.lam, params.beta
     if beta != 0.0:
+        u = 1.0 / x
         k, arg = params.k, params.k * x + params.phase
         p += -lam * beta * (u**6 * np.sin(arg) / k - 6 * u**7 * np.cos(arg) / (k * k))
     return p, dp_dc, dp_dh
 
 
-def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params):
-    """int p dx over (-inf, x_left) and (x_right, inf), with derivatives (d/dc, d/dh*)."""
+def mean_load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params):
+    """The non-oscillatory part of :func:`load_tail`, with derivatives (d/dc, d/dh*)."""
     a, da_dc, da_dh = pressure_coefficients(c, h_star, params)
     W = series_tail(a, x_left, x_right)
     dW_dc = series_tail(da_dc, x_left, x_right)
     dW_dh = series_tail(da_dh, x_left, x_right)
+    return W, dW_dc, dW_dh
+
+
+def load_tail(x_left: float, x_right: float, c: float, h_star: float, params: Params):
+    """int p dx over (-inf, x_left) and (x_right, inf), with derivatives (d/dc, d/dh*)."""
+    W, dW_dc, dW_dh = mean_load_tail(x_left, x_right, c, h_star, params)
     lam, beta = params.lam, params.beta
     if beta != 0.0:
         k, ph = params.k, params.phase

@@ -4,7 +4,8 @@ Paper eqs. (6a-c), overbars dropped (lengths in ell, heights and c in ell^2/(2R)
 pressure in 3L/(4 ell)):
 
     film law      h = p + g(x) - c,
-                  g(x) = x^2 + (beta/2) cos(pi x/alpha + phase)      (cylinder, no c),
+                  g(x) = x^2 + (beta/2) cos(pi x/alpha + phase)      (cylinder, no c;
+                  :mod:`softlube.numerics.models.geometry`),
     flux law      d/dx (h^3 p' - lam h) = 0  <=>  p' = F = lam (h - h*)/h^3,
                   dF/dh = lam (3h* - 2h)/h^4,   dF/dh* = -lam/h^3,
     closure       p(+-inf) = 0 (far-field series of :mod:`softlube.numerics.models.far_field`),
@@ -12,45 +13,18 @@ pressure in 3L/(4 ell)):
     drag          D = int [lam/(6h) + h p'/2] dx = lam int [2/(3h) - h*/(2h^2)] dx
                   (wall form; the cylinder form splits into the shear
                   lam/(6h) - h p'/2 = lam [-1/(3h) + h*/(2h^2)] and the pressure projection
-                  -g'(x) p; see :mod:`softlube.numerics.discretisation.forces` for the sign convention).
+                  -g'(x) p; see :mod:`softlube.numerics.discretisation.forces` for the
+                  sign convention).
 """
 
 from __future__ import annotations
 
-import numpy as np
-
 from ..params import Params
 from . import far_field
-from .model import Model
+from .geometry import surface, surface_slope
+from .model import LOAD, Model
 
-__all__ = [
-    "FULL_SOMMERFELD",
-    "LOAD",
-    "film",
-    "flux",
-    "shear_drag",
-    "surface",
-    "surface_slope",
-    "wall_drag",
-]
-
-LOAD = 4.0 / 3.0
-
-
-def surface(x: np.ndarray, params: Params) -> np.ndarray:
-    """g(x) = x^2 + (beta/2) cos(pi x/alpha + phase): the cylinder profile without c."""
-    x = np.asarray(x, dtype=float)
-    if params.beta == 0.0:
-        return x * x
-    return x * x + 0.5 * params.beta * np.cos(params.k * x + params.phase)
-
-
-def surface_slope(x: np.ndarray, params: Params) -> np.ndarray:
-    """g'(x) = 2x - (pi beta/(2 alpha)) sin(pi x/alpha + phase)."""
-    x = np.asarray(x, dtype=float)
-    if params.beta == 0.0:
-        return 2.0 * x
-    return 2.0 * x - 0.5 * params.beta * params.k * np.sin(params.k * x + params.phase)
+__all__ = ["FULL_SOMMERFELD", "LOAD", "film", "flux", "shear_drag", "wall_drag"]
 
 
 def film(p, g, c):
@@ -58,8 +32,10 @@ def film(p, g, c):
     return p + g - c
 
 
-def flux(h, H, lam):
-    """F = lam (h - H)/h^3 and its partials dF/dh = lam (3H - 2h)/h^4, dF/dH = -lam/h^3."""
+def flux(h, H, params: Params):
+    """F = lam (h - H)/h^3 and its partials dF/dh = lam (3H - 2h)/h^4, dF/dH = -lam/h^3
+    (h, H floats or arrays)."""
+    lam = params.lam
     ih = 1.0 / h
     ih3 = ih * ih * ih
     F = lam * (h - H) * ih3
@@ -68,14 +44,14 @@ def flux(h, H, lam):
     return F, Fh, FH
 
 
-def wall_drag(h, H, lam):
+def wall_drag(h, H, params: Params):
     """Wall-form drag integrand lam/(6h) + h p'/2 = lam [2/(3h) - H/(2h^2)]."""
-    return lam * (2.0 / (3.0 * h) - H / (2.0 * h * h))
+    return params.lam * (2.0 / (3.0 * h) - H / (2.0 * h * h))
 
 
-def shear_drag(h, H, lam):
+def shear_drag(h, H, params: Params):
     """Shear on the cylinder lam/(6h) - h p'/2 = lam [-1/(3h) + H/(2h^2)]."""
-    return lam * (-1.0 / (3.0 * h) + H / (2.0 * h * h))
+    return params.lam * (-1.0 / (3.0 * h) + H / (2.0 * h * h))
 
 
 FULL_SOMMERFELD = Model(

@@ -41,7 +41,7 @@ from ..discretisation.mesh import make_mesh
 from ..errors import ConvergenceError
 from ..models.cavitation import cavity_indicator, check_p_cav, right_tails
 from ..models.far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
-from ..models.full_sommerfeld import surface, surface_slope
+from ..models.geometry import surface, surface_slope
 from ..params import Params
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 from ..solution import Solution

@@ -34,7 +34,7 @@ from ..discretisation.cavitation_rows import (
 from ..discretisation.mesh import Mesh, make_mesh
 from ..models.cavitation import cavity_indicator
 from ..models.far_field import pressure_tail
-from ..models.full_sommerfeld import surface
+from ..models.geometry import surface
 from ..params import Params
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 from .newton import newton as damped_newton

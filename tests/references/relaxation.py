@@ -76,7 +76,7 @@ def relax(params: n.Params, d0: float = 2e-4, max_steps: int = 20000, tol: float
         J.b[2:-1:2] -= w
         dz = solve_linear(J, -r)
         t = 1.0
-        while not min_film(m, z + t * dz, params.lam) > 0.0:
+        while not min_film(m, z + t * dz, params) > 0.0:
             t *= 0.5
         z = z + t * dz
         change = np.abs(_film(m, z) / hold - 1.0).max()
