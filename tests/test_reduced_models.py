@@ -132,6 +132,16 @@ def test_homogenised_estimate_bounds_error(case):
     assert h.load == pytest.approx(4.0 / 3.0, abs=1e-9)
 
 
+def test_homogenised_without_a_pattern_is_the_smooth_full_model():
+    """At beta = 0 the period averages are the plain powers of the gap: the homogenised
+    model is the full one, and its answer differs by the discretisation alone (measured
+    2.2e-9 at tol 1e-8, its Richardson estimate 2.2e-9)."""
+    params = n.Params(5.0, 0.1, 0.0)
+    h = n.solve(params, tol=1e-8, model="homogenised")
+    assert h.error_estimate <= 1e-8
+    assert max_relative_error(_full(params), h) <= 1e-8
+
+
 def test_homogenised_error_is_second_order_in_alpha():
     """The first neglected term is O(alpha^2): halving alpha quarters the measured error
     (measured ratio 3.8 at lam = 5, beta = 1, alpha 0.1 -> 0.05)."""

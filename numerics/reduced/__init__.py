@@ -3,7 +3,8 @@
 rigid
     the small-deformation (lam -> infinity) closed form (``model="rigid"``).
 homogenised
-    the two-scale (alpha -> 0) homogenised Reynolds equation (``model="homogenised"``).
+    the two-scale (alpha -> 0) model solved (``model="homogenised"``; its equations are
+    :mod:`softlube.numerics.models.homogenised`).
 dry_contact, dry, bracketed_roots
     the exact dry (lam -> 0) contact; the dry model (``model="dry"``); vectorised roots.
 auto
