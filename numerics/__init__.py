@@ -43,7 +43,7 @@ sweeps/
     resumable parameter sweeps on any Executor.
 """
 
-from .errors import ConvergenceError, NonUniqueSolutionError
+from .errors import ConvergenceError, NonUniqueSolutionError, Status
 from .params import Params
 from .path import PathStep, SolvePath
 from .reduced.dry_contact import DryContact, dry_contact
@@ -63,6 +63,7 @@ __all__ = [
     "Solution",
     "SolvePath",
     "SolverSettings",
+    "Status",
     "dry_contact",
     "solve",
 ]

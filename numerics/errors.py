@@ -1,10 +1,70 @@
-"""Exceptions raised by the solvers."""
+"""Exceptions raised by the solvers, and the failure status they carry as data."""
 
 from __future__ import annotations
 
+import enum
 import math
 
-__all__ = ["ConvergenceError", "NonUniqueSolutionError"]
+__all__ = ["ConvergenceError", "NonUniqueSolutionError", "Status"]
+
+
+class Status(enum.Enum):
+    """What failed, as a code (the value is what the failure JSON's ``status`` field holds).
+
+    Control flow and the failure tables read this, never the message text."""
+
+    OTHER = "other"
+    """A failure without a more specific code (e.g. raised by code outside the package)."""
+    INADMISSIBLE_GUESS = "inadmissible guess"
+    """Newton's initial guess closes the film (h <= 0 at a node or midpoint)."""
+    SINGULAR_JACOBIAN = "singular Jacobian"
+    """A linear solve (Newton step, tangent, bordered system) met a singular matrix."""
+    NON_FINITE_STEP = "non-finite step"
+    """A Newton step with NaN or infinite entries."""
+    LINE_SEARCH = "line search failed"
+    """Backtracking cut the Newton step below ``settings.line_search_min``."""
+    NEWTON_ITERATIONS = "Newton iterations"
+    """Newton did not converge within its iteration limit."""
+    NODE_LIMIT = "node limit"
+    """An adapted mesh would exceed ``settings.max_nodes``: a smaller step does not help."""
+    ITERATION_BUDGET = "iteration budget"
+    """The solve's budget of Newton iterations is spent."""
+    CONTINUATION_RANGE = "continuation range"
+    """A continuation step left the valid parameter range (a runaway, not user input)."""
+    CONTINUATION_STALL = "continuation stall"
+    """Natural continuation steps shrank below their limit without converging."""
+    ARCLENGTH_LOST = "arclength lost"
+    """Pseudo-arclength: no step converges (the branch is lost)."""
+    ARCLENGTH_RUNAWAY = "arclength runaway"
+    """Pseudo-arclength: the branch runs away past the leg's start."""
+    ARCLENGTH_STEPS = "arclength steps"
+    """Pseudo-arclength: the step limit was reached before the target."""
+    ARCLENGTH_LANDING = "arclength landing"
+    """Pseudo-arclength: the branch passed the target but the landing solve failed."""
+    MESH_REFINEMENT = "mesh refinement"
+    """The error estimate did not reach tol within the refinement rounds or node limit."""
+    TRUNCATION = "truncation"
+    """The far-field truncation error stayed above tol (domain widenings exhausted)."""
+    NON_UNIQUE = "non-unique"
+    """No isolated steady state (:class:`NonUniqueSolutionError`)."""
+    ACTIVE_SET = "active set"
+    """Cavitation: the reformation rows' weights and fronts did not settle."""
+    MASS_DEFECT = "mass defect"
+    """Cavitation: a cavitated zone of the converged state does not conserve mass."""
+    REFORMATION_JUMP = "reformation jump"
+    """Cavitation: p jumps at a reformation front (a discrete state, not a steady state)."""
+    STIFF = "stiff"
+    """Shooting: the explicit integrator's evaluation limit (a stiff film)."""
+    NO_BRACKET = "no bracket"
+    """Shooting/root finding: no bracket of the root (every h* tried closed the film)."""
+    OUTER_ITERATION = "outer iteration"
+    """Shooting: the outer iteration on c did not converge."""
+    INNER_ITERATION = "inner iteration"
+    """Shooting on h* / bracketed root finding did not converge."""
+    RTOL_FLOOR = "rtol floor"
+    """Shooting: the error estimate stays above tol at the smallest integrator rtol."""
+    BVP = "solve_bvp"
+    """scipy's solve_bvp failed or did not reach its tolerance."""
 
 
 class ConvergenceError(RuntimeError):
@@ -23,7 +83,9 @@ class ConvergenceError(RuntimeError):
         Parameters (lam, alpha, beta, phase) at which the stage failed (where the
         continuation stopped).
     stage : str
-        Which stage failed (e.g. "continuation in beta", "mesh refinement").
+        Which stage failed (e.g. "continuation in beta", "mesh refinement"): where.
+    status : Status
+        What failed, as a code: control flow and failure tables read this.
     """
 
     def __init__(
@@ -34,8 +96,12 @@ class ConvergenceError(RuntimeError):
         iterations: int = 0,
         params: dict | None = None,
         stage: str = "",
+        status: Status = Status.OTHER,
     ):
+        if not isinstance(status, Status):
+            raise TypeError(f"status must be a Status, got {status!r}")
         self.message = message
+        self.status = status
         self.residual = float(residual)
         self.iterations = int(iterations)
         self.params = dict(params or {})
@@ -55,6 +121,7 @@ class ConvergenceError(RuntimeError):
             "iterations": self.iterations,
             "params": self.params,
             "stage": self.stage,
+            "status": self.status.value,
         }
 
 
@@ -75,6 +142,7 @@ class NonUniqueSolutionError(ConvergenceError):
 
     def __init__(self, message: str, *, evidence: dict | None = None, **kw):
         self.evidence = dict(evidence or {})
+        kw.setdefault("status", Status.NON_UNIQUE)
         super().__init__(message, **kw)
 
     def diagnostics(self) -> dict:

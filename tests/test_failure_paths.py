@@ -49,6 +49,7 @@ def test_line_search_failure():
         newton(_Scalar(flip=True), np.array([1.0]), stage="test")
     e = info.value
     assert "line search failed" in e.message and e.stage == "test"
+    assert e.status is n.Status.LINE_SEARCH
     assert e.iterations == 1 and e.residual == pytest.approx(1.0)
 
 
@@ -56,6 +57,7 @@ def test_singular_jacobian():
     with pytest.raises(n.ConvergenceError) as info:
         newton(_Scalar(singular=True), np.array([1.0]))
     assert "singular Jacobian" in info.value.message and info.value.residual == pytest.approx(1.0)
+    assert info.value.status is n.Status.SINGULAR_JACOBIAN
 
 
 def test_iteration_cap():
@@ -63,6 +65,7 @@ def test_iteration_cap():
         newton(_Scalar(), np.array([100.0]), max_iter=2)
     assert "no convergence in 2 Newton iterations" in info.value.message
     assert info.value.iterations == 2 and info.value.residual > 1.0
+    assert info.value.status is n.Status.NEWTON_ITERATIONS
 
 
 def test_start_with_h_below_zero():
@@ -74,6 +77,7 @@ def test_start_with_h_below_zero():
         newton(system, bad, stage="rigid start")
     assert info.value.message == "initial guess has h <= 0"
     assert info.value.params["lam"] == 5.0 and info.value.stage == "rigid start"
+    assert info.value.status is n.Status.INADMISSIBLE_GUESS
 
 
 def test_budget_exhausted_on_every_start_speed():
@@ -85,12 +89,14 @@ def test_budget_exhausted_on_every_start_speed():
     e = info.value
     assert "iteration budget exhausted" in e.message and "also tried starting at lam0" in str(e)
     assert e.iterations > 3 * 3  # the spent iterations of all three attempts are summed
+    assert e.status is n.Status.ITERATION_BUDGET  # the first attempt's status is kept
 
 
 def test_node_cap():
     with pytest.raises(n.ConvergenceError) as info:
         n.solve(n.Params(0.5, 0.1, 1.0), tol=1e-8, settings=n.SolverSettings(max_nodes=2000))
     assert "nodes" in info.value.message and "max_nodes" in info.value.message
+    assert info.value.status is n.Status.NODE_LIMIT
 
 
 def _smooth_at(lam):
@@ -126,6 +132,7 @@ def test_arclength_runaway():
     assert "ran away from the target" in info.value.message
     assert "beyond the leg's start lam = 4" in info.value.message
     assert info.value.stage == "arclength continuation in lam"
+    assert info.value.status is n.Status.ARCLENGTH_RUNAWAY
     # with the default bound the same leg from its own start lands on the target
     ctx = Context(kappa=_kappa(1e-5, n.DEFAULT_SETTINGS))
     landed, _ = arclength_continuation(system, z, math.log(0.5), LOG_LAM, ctx)
@@ -157,6 +164,8 @@ def test_arclength_no_step_converges_names_a_singular_branch():
         arclength_continuation(system, z, math.log(4.0), LOG_LAM, ctx)
     assert "no step converges" in info.value.message
     assert "numerically singular" in info.value.message
+    assert isinstance(info.value, n.NonUniqueSolutionError)
+    assert info.value.status is n.Status.NON_UNIQUE
     assert ctx.iterations > 0 and info.value.iterations == ctx.iterations
 
 
@@ -199,3 +208,17 @@ def test_a_stage_without_a_residual_reports_none():
     assert math.isnan(e.residual) and "iterations 3" in str(e)
     e = n.ConvergenceError("stalled", residual=2.5e-3, stage="newton")
     assert "residual 2.500e-03" in str(e)
+
+
+def test_failure_tables_read_the_status_not_the_message():
+    # the stability map's failure class comes from the status code: a message that names
+    # another failure does not change it, and the status is in the diagnostics (the CLI's
+    # failure JSON)
+    from softlube.verification.bench.stability_map import classify
+
+    e = n.ConvergenceError("mesh refinement: node limit", status=n.Status.STIFF, stage="x")
+    assert classify(e) == "stiffness"
+    assert classify(n.ConvergenceError("stiff")) == "other"
+    assert e.diagnostics()["status"] == "stiff"
+    with pytest.raises(TypeError, match="status"):
+        n.ConvergenceError("x", status="stiff")

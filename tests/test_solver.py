@@ -222,7 +222,8 @@ def test_convergence_error_carries_diagnostics():
     assert e.params == {"lam": 0.5, "alpha": 0.1, "beta": 1.0, "phase": 0.0}
     assert e.iterations > 0 and e.residual > 0
     assert "residual" in str(e) and "iterations" in str(e)
-    assert set(e.diagnostics()) == {"residual", "iterations", "params", "stage"}
+    assert set(e.diagnostics()) == {"residual", "iterations", "params", "stage", "status"}
+    assert e.status is n.Status.MESH_REFINEMENT and e.diagnostics()["status"] == "mesh refinement"
 
 
 @pytest.mark.parametrize("case", [(1.0, 0.1, 0.0), (20.0, 1.0, 1.0)])

@@ -42,7 +42,7 @@ import numpy as np
 from scipy.integrate import solve_bvp
 from scipy.interpolate import CubicSpline
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..models.model import Model
 from ..params import Params
@@ -173,6 +173,7 @@ def _run(params, model, refs, x, y, k, tol, max_nodes):
             iterations=int(res.niter),
             params=params.to_dict(),
             stage="solve_bvp",
+            status=Status.BVP,
         )
     return res
 
@@ -242,7 +243,11 @@ def solve_bvp_on_mesh(
         iters += int(res.niter)
         if res.status == 2:
             raise ConvergenceError(
-                f"{stage}: {res.message}", iterations=iters, params=params.to_dict(), stage=stage
+                f"{stage}: {res.message}",
+                iterations=iters,
+                params=params.to_dict(),
+                stage=stage,
+                status=Status.BVP,
             )
         if not np.array_equal(res.x, x):
             raise ConvergenceError(
@@ -250,6 +255,7 @@ def solve_bvp_on_mesh(
                 iterations=iters,
                 params=params.to_dict(),
                 stage=stage,
+                status=Status.BVP,
             )
         y, k = res.y, res.p
         resid = collocation_residual(params, model, refs, x, y, k)
@@ -262,6 +268,7 @@ def solve_bvp_on_mesh(
             iterations=iters,
             params=params.to_dict(),
             stage=stage,
+            status=Status.BVP,
         )
     c, H, mu = _scalars(res, params, model, refs[0])[:3]
     return DiscreteSolution(
@@ -340,6 +347,7 @@ def solve_bvp_method(
             iterations=iters,
             params=params.to_dict(),
             stage="solve_bvp refinement",
+            status=Status.BVP,
         )
     # far-field truncation (module docstring); widen where it exceeds tol/2
     for _ in range(MAX_WIDENINGS):
@@ -357,6 +365,7 @@ def solve_bvp_method(
             iterations=iters,
             params=params.to_dict(),
             stage="solve_bvp truncation",
+            status=Status.TRUNCATION,
         )
     err += err_trunc  # the mesh and the far-field truncation errors add
     c2, H2, mu2, wall, shear, pres, lift, cum_drag, cum_lift = q2

@@ -49,7 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..models.far_field import (
     friction_tail,
     load_tail,
@@ -180,6 +180,7 @@ class _Shooter:
                 iterations=self.integrations,
                 params=params.to_dict(),
                 stage="shooting: stiffness",
+                status=Status.STIFF,
             ) from None
         self.nfev_total += sol.nfev
         if sol.status == 1 or sol.status == -1 or not np.all(np.isfinite(sol.y[:, -1])):
@@ -249,6 +250,7 @@ def _inner(sh: _Shooter, c: float, H0: float, xtol: float) -> _Run:
         iterations=sh.integrations,
         params=sh.params.to_dict(),
         stage="shooting on h*",
+        status=Status.NO_BRACKET if math.isinf(hi) else Status.INNER_ITERATION,
     )
 
 
@@ -289,6 +291,7 @@ def _outer(sh: _Shooter, c0: float, H0: float, xtol: float) -> _Run:
         iterations=sh.integrations,
         params=sh.params.to_dict(),
         stage="shooting: outer iteration on c",
+        status=Status.OUTER_ITERATION,
     )
 
 
@@ -404,6 +407,7 @@ def solve_shooting(
             iterations=integrations,
             params=params.to_dict(),
             stage="shooting: rtol refinement",
+            status=Status.RTOL_FLOOR,
         )
     return _solution(params, sh, run, q, err, integrations, time.perf_counter() - t0)
 

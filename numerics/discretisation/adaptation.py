@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..params import Params
 from ..settings import SolverSettings
 from .hermite_simpson import System, interval_values, pack, unpack
@@ -150,6 +150,7 @@ def equidistribute_capped(y, rho, params: Params, settings: SolverSettings) -> n
             f"(> settings.max_nodes = {settings.max_nodes})",
             params=params.to_dict(),
             stage=NODE_CAP_STAGE,
+            status=Status.NODE_LIMIT,
         )
     return _equidistribute(y, rho)
 

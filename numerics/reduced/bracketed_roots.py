@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 
 __all__ = ["rtsafe", "sign_change_roots"]
 
@@ -77,6 +77,7 @@ def rtsafe(fun, a, b, x_scale):
         iterations=_MAX_ROOT_ITER,
         residual=float(np.abs(F[active]).max()),
         stage="dry contact root finding",
+        status=Status.INNER_ITERATION,
     )
 
 

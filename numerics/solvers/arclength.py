@@ -21,9 +21,8 @@ import math
 
 import numpy as np
 
-from ..discretisation.adaptation import NODE_CAP_STAGE
 from ..discretisation.hermite_simpson import System, unpack
-from ..errors import ConvergenceError, NonUniqueSolutionError
+from ..errors import ConvergenceError, NonUniqueSolutionError, Status
 from .branch import Context, ContinuationParameter, adapted_guess, dr_ds, remesh, solve_on, tangent
 from .non_unique import non_unique_evidence
 
@@ -114,6 +113,7 @@ def arclength_continuation(
                     iterations=ctx.iterations,
                     params=params.to_dict(),
                     stage=stage,
+                    status=Status.ARCLENGTH_LOST,
                 ) from None
             continue
         if (s1 - s_end) * (s - s_end) <= 0.0:  # crossed the target: land on it
@@ -136,6 +136,7 @@ def arclength_continuation(
                     iterations=ctx.iterations,
                     params=params.to_dict(),
                     stage=stage,
+                    status=Status.ARCLENGTH_LANDING,
                 )
             continue
         if (s_origin - s1) * direction > st.arc_runaway * max(abs(s_origin - s_end), 1.0):
@@ -147,6 +148,7 @@ def arclength_continuation(
                 iterations=ctx.iterations,
                 params=params.to_dict(),
                 stage=stage,
+                status=Status.ARCLENGTH_RUNAWAY,
             )
         p1 = param.at(params, s1)
         if ts * direction < 0 or (s1 - s) * direction < 0:
@@ -160,7 +162,7 @@ def arclength_continuation(
                 sys1, z1, s1 = _remesh_on_branch(sys1, z1, s1, tz, ts, param, ctx, stage)
                 p1 = sys1.params
             except ConvergenceError as exc:
-                if exc.stage == NODE_CAP_STAGE:
+                if exc.status is Status.NODE_LIMIT:
                     raise
                 # else keep the old mesh
         old_tz, old_ts, old_x = tz, ts, x_prev
@@ -191,6 +193,7 @@ def arclength_continuation(
         iterations=ctx.iterations,
         params=params.to_dict(),
         stage=stage,
+        status=Status.ARCLENGTH_STEPS,
     )
 
 
@@ -256,7 +259,10 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage, z0=None):
             sp, r, state = ahead
         if r is None:
             raise ConvergenceError(
-                "h <= 0 in arclength corrector", params=sp.params.to_dict(), stage=stage
+                "h <= 0 in arclength corrector",
+                params=sp.params.to_dict(),
+                stage=stage,
+                status=Status.INADMISSIBLE_GUESS,
             )
         J = sp.jacobian(state)
         rs = dr_ds(sp, z, param, r)
@@ -265,13 +271,19 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage, z0=None):
             ab_sol = sp.solve(J, _two_columns(-r, -rs))
         except (np.linalg.LinAlgError, ValueError):
             raise ConvergenceError(
-                "singular Jacobian in arclength corrector", params=sp.params.to_dict(), stage=stage
+                "singular Jacobian in arclength corrector",
+                params=sp.params.to_dict(),
+                stage=stage,
+                status=Status.SINGULAR_JACOBIAN,
             ) from None
         a, b = ab_sol[:, 0], ab_sol[:, 1]
         denom = float(np.dot(w * tz, b) + ts)
         if denom == 0.0 or not np.isfinite(denom):
             raise ConvergenceError(
-                "degenerate arclength system", params=sp.params.to_dict(), stage=stage
+                "degenerate arclength system",
+                params=sp.params.to_dict(),
+                stage=stage,
+                status=Status.SINGULAR_JACOBIAN,
             )
         dsv = (-g - float(np.dot(w * tz, a))) / denom
         dz = a + dsv * b
@@ -303,4 +315,5 @@ def _corrector(system, z_p, s_p, tz, ts, w, param, ctx, stage, z0=None):
         iterations=max_iter,
         params=params.to_dict(),
         stage=stage,
+        status=Status.NEWTON_ITERATIONS,
     )

@@ -20,7 +20,7 @@ import numpy as np
 
 from ..discretisation import adaptation
 from ..discretisation.hermite_simpson import System
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..models.model import Model
 from ..params import Params
@@ -67,6 +67,7 @@ class ContinuationParameter:
                 f"{self.value(s) if abs(s) < 700 else s:g})",
                 params=params.to_dict(),
                 stage=f"continuation in {self.name}",
+                status=Status.CONTINUATION_RANGE,
             ) from None
 
 
@@ -114,6 +115,7 @@ class Context:
                 iterations=self.iterations,
                 params=params.to_dict(),
                 stage=stage,
+                status=Status.ITERATION_BUDGET,
             )
 
     def record(self, param: ContinuationParameter, s: float, kind: str, iterations: int):
@@ -182,4 +184,5 @@ def tangent(system: System, z, param: ContinuationParameter):
             f"singular Jacobian for the tangent ({exc})",
             params=system.params.to_dict(),
             stage=f"continuation in {param.name}",
+            status=Status.SINGULAR_JACOBIAN,
         ) from None

@@ -38,7 +38,7 @@ import numpy as np
 from ..discretisation.adaptation import pattern_spacing
 from ..discretisation.cavitation_rows import interval_state, min_film, pack, unpack
 from ..discretisation.mesh import make_mesh
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..models.cavitation import cavity_indicator, check_p_cav, right_tails
 from ..models.far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
 from ..models.full_sommerfeld import surface, surface_slope
@@ -256,6 +256,7 @@ class _Path:
                 iterations=self.iterations,
                 params=params.to_dict(),
                 stage=stage,
+                status=Status.ITERATION_BUDGET,
             )
 
     def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
@@ -320,6 +321,7 @@ class _Path:
             iterations=self.iterations,
             params=params.to_dict(),
             stage=stage,
+            status=Status.ACTIVE_SET,
         )
 
     def path_nodes(self, m, z, params, kappa=None) -> np.ndarray:
@@ -460,6 +462,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                     iterations=path.iterations,
                     params=cur.to_dict(),
                     stage=stage,
+                    status=Status.CONTINUATION_STALL,
                 ) from None
             continue
         log.info(
@@ -952,6 +955,7 @@ def solve_cavitation(
             iterations=path.iterations,
             params=params.to_dict(),
             stage="cavitation mesh refinement",
+            status=Status.MESH_REFINEMENT,
         )
     f, cum_d, cum_l = _forces(m, z, params, p_cav)
     p, th, H, _, c = unpack(z)
@@ -968,6 +972,7 @@ def solve_cavitation(
             iterations=path.iterations,
             params=params.to_dict(),
             stage="cavitation mass conservation",
+            status=Status.MASS_DEFECT,
         )
     ends, R, _ = front_ratios(m, z, params, p_cav, FRONT_P_ROUNDING)
     if check_mass and R.size and not R.max() <= FRONT_RATIO:
@@ -981,6 +986,7 @@ def solve_cavitation(
             iterations=path.iterations,
             params=params.to_dict(),
             stage="cavitation reformation",
+            status=Status.REFORMATION_JUMP,
         )
     return CavitationSolution(
         params=params,

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..discretisation.cavitation_rows import min_film, residual_and_jacobian, solve_linear, unpack
 from ..discretisation.mesh import make_mesh
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..params import Params
 from .newton import newton as damped_newton
 from .semismooth import _SEMISMOOTH, RESIDUAL_FLOOR, _scaled_step
@@ -176,6 +176,7 @@ def _solve_constrained(x, Z, tw, Zp, params, p_cav, P_s, weights_of, stage, max_
         iterations=iters,
         params=_at(params, Z[-1]).to_dict(),
         stage=stage,
+        status=Status.ACTIVE_SET,
     )
 
 
@@ -244,6 +245,7 @@ def arclength_beta(
                     iterations=exc.iterations,
                     params=_at(params, pt.beta).to_dict(),
                     stage=stage,
+                    status=Status.ARCLENGTH_LOST,
                 ) from None
             continue
         # secant tangent, W-normalised
@@ -287,10 +289,12 @@ def arclength_beta(
                 iterations=it,
                 params=_at(params, pt.beta).to_dict(),
                 stage=stage,
+                status=Status.ARCLENGTH_RUNAWAY,
             )
         ds = min(ds * (2.0 if it <= 4 else 1.0 if it <= 8 else 0.5), 0.05)
     raise ConvergenceError(
         f"{stage}: {max_steps} steps without passing beta = {beta0:.6g}",
         params=_at(params, pt.beta).to_dict(),
         stage=stage,
+        status=Status.ARCLENGTH_STEPS,
     )

@@ -12,9 +12,8 @@ from __future__ import annotations
 import logging
 import math
 
-from ..discretisation.adaptation import NODE_CAP_STAGE
 from ..discretisation.hermite_simpson import System
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from .arclength import arclength_continuation
 from .branch import Context, ContinuationParameter, remesh, tangent
 from .newton import newton
@@ -60,7 +59,7 @@ def natural_continuation(
             ctx.iterations += res.iterations
             system, z = remesh(snew, res.z, ctx, stage)
         except ConvergenceError as exc:
-            if exc.stage == NODE_CAP_STAGE:  # a smaller step needs as many nodes: give up
+            if exc.status is Status.NODE_LIMIT:  # a smaller step needs as many nodes: give up
                 raise
             ctx.last_residual = exc.residual
             ctx.iterations += exc.iterations  # failed attempts count against the budget

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 
 __all__ = ["NewtonResult", "newton"]
@@ -64,7 +64,12 @@ def newton(
         trial, jacobian = _Trial(system), _jacobian
     r, state = trial(z)
     if r is None:
-        raise ConvergenceError("initial guess has h <= 0", params=params.to_dict(), stage=stage)
+        raise ConvergenceError(
+            "initial guess has h <= 0",
+            params=params.to_dict(),
+            stage=stage,
+            status=Status.INADMISSIBLE_GUESS,
+        )
     J = jacobian(state)
     rnorm = np.abs(r).max()
     step = np.inf
@@ -78,6 +83,7 @@ def newton(
                 iterations=it,
                 params=params.to_dict(),
                 stage=stage,
+                status=Status.SINGULAR_JACOBIAN,
             ) from None
         if not np.all(np.isfinite(dz)):
             raise ConvergenceError(
@@ -86,6 +92,7 @@ def newton(
                 iterations=it,
                 params=params.to_dict(),
                 stage=stage,
+                status=Status.NON_FINITE_STEP,
             )
         t = 1.0
         full = system.step_size(dz, z)
@@ -117,6 +124,7 @@ def newton(
                     iterations=it,
                     params=params.to_dict(),
                     stage=stage,
+                    status=Status.LINE_SEARCH,
                 )
         step = t * system.step_size(dz, z)
         z = z_try
@@ -129,6 +137,7 @@ def newton(
         iterations=max_iter,
         params=params.to_dict(),
         stage=stage,
+        status=Status.NEWTON_ITERATIONS,
     )
 
 

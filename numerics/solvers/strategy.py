@@ -44,7 +44,7 @@ import numpy as np
 from ..discretisation import adaptation
 from ..discretisation.forces import forces_and_cumulative, friction
 from ..discretisation.hermite_simpson import System, pack, unpack
-from ..errors import ConvergenceError, NonUniqueSolutionError
+from ..errors import ConvergenceError, NonUniqueSolutionError, Status
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..models.model import Model
 from ..params import Params
@@ -205,6 +205,7 @@ def solve_newton(
                 iterations=spent,
                 params=first_error.params,
                 stage=first_error.stage,
+                status=first_error.status,
             )
         raise ConvergenceError(
             first_error.message + also,
@@ -212,6 +213,7 @@ def solve_newton(
             iterations=spent,
             params=first_error.params,
             stage=first_error.stage,
+            status=first_error.status,
         )
     ctx.iterations += spent
     # 4. refinement to tol, at params exactly (the path ends at exp(log lam), not lam)
@@ -268,6 +270,7 @@ def solve_newton(
             iterations=ctx.iterations,
             params=params.to_dict(),
             stage="mesh refinement",
+            status=Status.MESH_REFINEMENT,
         )
     m = system.mesh
     f, cum_drag, cum_lift = forces_and_cumulative(m, z, params, model)

@@ -22,6 +22,7 @@ import numpy as np
 
 from ...numerics import ConvergenceError, Params, solve
 from ...numerics.crosscheck.shooting import solve_shooting
+from ...numerics.errors import Status
 from ...numerics.relative_error import max_relative_error
 
 __all__ = ["GRID", "QUICK_GRID", "classify", "plot_map", "run", "summary"]
@@ -35,27 +36,36 @@ QUICK_GRID = {"lam": (0.1, 100.0), "beta": (0.0, 2.0), "alpha": (0.5,)}
 METHODS = ("newton", "bvp", "shooting")
 
 
-def classify(stage: str, message: str) -> str:
-    """A short failure class from a ConvergenceError's stage and message."""
-    s = f"{stage} {message}".lower()
-    for key, cls in (
-        ("stiff", "stiffness"),
-        ("no bracket", "no bracket"),
-        ("closed the film", "no bracket"),
-        ("outer iteration", "outer iteration on c"),
-        ("shooting on h*", "shooting on h*"),
-        ("rtol", "rtol floor"),
-        ("singular", "singular Jacobian"),
-        ("nodes", "node limit"),
-        ("budget", "iteration budget"),
-        ("arclength", "continuation (fold)"),
-        ("continuation", "continuation"),
-        ("solve_bvp", "solve_bvp"),
-        ("refinement", "mesh refinement"),
-    ):
-        if key in s:
-            return cls
-    return "other"
+#: failure class per ConvergenceError status (the failure tables' column)
+FAILURE_CLASS = {
+    Status.STIFF: "stiffness",
+    Status.NO_BRACKET: "no bracket",
+    Status.OUTER_ITERATION: "outer iteration on c",
+    Status.INNER_ITERATION: "shooting on h*",
+    Status.RTOL_FLOOR: "rtol floor",
+    Status.SINGULAR_JACOBIAN: "singular Jacobian",
+    Status.NODE_LIMIT: "node limit",
+    Status.ITERATION_BUDGET: "iteration budget",
+    Status.ARCLENGTH_LOST: "continuation (fold)",
+    Status.ARCLENGTH_RUNAWAY: "continuation (fold)",
+    Status.ARCLENGTH_STEPS: "continuation (fold)",
+    Status.ARCLENGTH_LANDING: "continuation (fold)",
+    Status.CONTINUATION_STALL: "continuation",
+    Status.CONTINUATION_RANGE: "continuation",
+    Status.BVP: "solve_bvp",
+    Status.TRUNCATION: "solve_bvp",
+    Status.MESH_REFINEMENT: "mesh refinement",
+    Status.NON_UNIQUE: "no unique steady state",
+    Status.INADMISSIBLE_GUESS: "Newton",
+    Status.NON_FINITE_STEP: "Newton",
+    Status.LINE_SEARCH: "Newton",
+    Status.NEWTON_ITERATIONS: "Newton",
+}
+
+
+def classify(exc: ConvergenceError) -> str:
+    """A short failure class from a ConvergenceError's status (:data:`FAILURE_CLASS`)."""
+    return FAILURE_CLASS.get(exc.status, "other")
 
 
 def _one(params, method, tol, max_fev, wall_budget):
@@ -119,7 +129,7 @@ def run(
                             "wall_s": dt,
                             "error": math.nan,
                             "error_estimate": s.error_estimate if s else math.nan,
-                            "failure_class": "" if s else classify(exc.stage, exc.message),
+                            "failure_class": "" if s else classify(exc),
                             "failure": "" if s else f"{exc.stage}: {exc.message}",
                         }
                     )
