@@ -53,6 +53,14 @@ LONG_FUNCTIONS = {
     ("verification/figures/data.py", "large_lambda"): "figures: the docs helper splits it",
     ("cli/solve.py", "add_arguments"): "the CLI: the docs helper splits it",
     ("numerics/reduced/dry_contact.py", "dry_contact"): "the exact dry contact: split next",
+    (
+        "numerics/crosscheck/bvp.py",
+        "solve_bvp_method",
+    ): "the status codes at its raises: split next",
+    (
+        "numerics/crosscheck/bvp.py",
+        "solve_bvp_on_mesh",
+    ): "the status codes at its raises: split next",
 }
 
 #: module path relative to the package root -> why it is still long
