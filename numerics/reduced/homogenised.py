@@ -31,7 +31,7 @@ import numpy as np
 
 from ..discretisation.forces import forces, friction
 from ..discretisation.hermite_simpson import System, pack, unpack
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, Status
 from ..models.homogenised import HOMOGENISED, model_error
 from ..params import Params
 from ..relative_error import max_relative_error
@@ -81,6 +81,7 @@ def _continue_in_beta(mesh, z, params: Params):
                     iterations=iterations,
                     params=Params(params.lam, params.alpha, sign * b, params.phase).to_dict(),
                     stage="homogenised continuation",
+                    status=Status.CONTINUATION_STALL,
                 ) from None
             continue
         z, b, iterations = res.z, b_new, iterations + res.iterations
