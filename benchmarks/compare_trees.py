@@ -3,7 +3,7 @@
     python benchmarks/compare_trees.py --before TREE [--after TREE]
                                        [--cases paper,grid,random,table,panel]
                                        [--scenes "lam,alpha,beta[,phase];..."]
-                                       [--model full] [--p-cav 0] [--n-random 40] [--seed 0]
+                                       [--model full] [--method newton] [--p-cav 0] [--n-random 40] [--seed 0]
                                        [--tol 1e-8] [--repeat 1]
                                        [--out results/compare_trees.jsonl]
 
@@ -14,7 +14,8 @@ or the current one (the checkout root is the package `softlube`, whatever the fo
 inside it). --after defaults to this checkout. The cases: ``paper``
 (reference_problems.PAPER_PANEL), ``grid`` (the 126-scene BOX_GRID), ``random``
 (random_box(--n-random, --seed)), ``table`` (SOLVE_TABLE, the issue-2 table), ``panel``
-(PANEL); ``--scenes`` adds the listed ones (set ``scenes``); ``--model`` and ``--p-cav`` are passed to ``solve`` (a tree that has not the
+(PANEL); ``--scenes`` adds the listed ones (set ``scenes``); ``--model``, ``--method`` and
+``--p-cav`` are passed to ``solve`` (a tree that has not the
 model fails every case). Each tree
 runs in its own worker process; the two solve each case one after the other, alternating
 which goes first, so the machine's load falls on both alike; with --repeat K each side
@@ -64,9 +65,11 @@ def _load_tree(root: str):
     _NUMERICS.solve(_NUMERICS.Params(5.0, 0.1, 0.0), tol=1e-6)
 
 
-def _solve(case, tol, model="full", p_cav=0.0):
+def _solve(case, tol, model="full", p_cav=0.0, method="newton"):
     n = _NUMERICS
     kwargs = {} if model == "full" else {"model": model}
+    if method != "newton":
+        kwargs["method"] = method
     if p_cav != 0.0:
         kwargs["p_cav"] = p_cav
     t0, c0 = time.perf_counter(), time.process_time()
@@ -166,6 +169,7 @@ def main(argv=None):
         "--scenes", default="", help='extra scenes "lam,alpha,beta[,phase];..." (set scenes)'
     )
     ap.add_argument("--model", default="full", help="solve(model=...) on both sides")
+    ap.add_argument("--method", default="newton", help="solve(method=...) on both sides")
     ap.add_argument("--p-cav", type=float, default=0.0, help="solve(p_cav=...) (cavitation)")
     ap.add_argument("--n-random", type=int, default=40, help="random-box scenes (cases random)")
     ap.add_argument("--seed", type=int, default=0, help="random_box seed (cases random)")
@@ -181,11 +185,8 @@ def main(argv=None):
         for line in out.read_text().splitlines():
             if line.strip():
                 r = json.loads(line)
-                if (r.get("model", "full"), r.get("p_cav", 0.0), r.get("tol")) == (
-                    a.model,
-                    a.p_cav,
-                    a.tol,
-                ):
+                key = (r.get("model", "full"), r.get("method", "newton"), r.get("p_cav", 0.0))
+                if (*key, r.get("tol")) == (a.model, a.method, a.p_cav, a.tol):
                     done[(r["set"], r["name"])] = r
     # spawned, not forked: a forked worker inherits this process's modules, and _cases has
     # imported softlube (this checkout) here, so both sides would run the same tree
@@ -211,12 +212,13 @@ def main(argv=None):
                 "name": name,
                 "params": list(case),
                 "model": a.model,
+                "method": a.method,
                 "p_cav": a.p_cav,
                 "tol": a.tol,
             }
             for _ in range(a.repeat):
                 for side in order:
-                    r = pools[side].submit(_solve, case, a.tol, a.model, a.p_cav).result()
+                    r = pools[side].submit(_solve, case, a.tol, a.model, a.p_cav, a.method).result()
                     if side not in row or r["cpu_s"] < row[side]["cpu_s"]:
                         row[side] = r
             with out.open("a") as fh:

@@ -161,8 +161,8 @@ MUTANTS = [
     (
         "hs_mid",
         "numerics/discretisation/interval.py",
-        "return 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 8.0",
-        "return 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 6.0",
+        "return 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 8.0",
+        "return 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 6.0",
         CORE,
         "Hermite midpoint coefficient",
     ),
@@ -177,8 +177,8 @@ MUTANTS = [
     (
         "hs_simpson",
         "numerics/discretisation/interval.py",
-        "return mesh.d * (fL + 4.0 * fm + fR) / 6.0",
-        "return mesh.d * (fL + 2.0 * fm + fR) / 4.0",
+        "return d * (fL + 4.0 * fm + fR) / 6.0",
+        "return d * (fL + 2.0 * fm + fR) / 4.0",
         CORE,
         "Simpson weights of the array rows and the force integrals, one function (order 4 -> 2)",
     ),

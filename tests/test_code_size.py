@@ -52,20 +52,10 @@ LONG_FUNCTIONS = {
     ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
     ("verification/figures/data.py", "large_lambda"): "figures: the docs helper splits it",
     ("cli/solve.py", "add_arguments"): "the CLI: the docs helper splits it",
-    ("numerics/reduced/dry_contact.py", "dry_contact"): "the exact dry contact: split next",
-    (
-        "numerics/crosscheck/bvp.py",
-        "solve_bvp_method",
-    ): "the status codes at its raises: split next",
-    (
-        "numerics/crosscheck/bvp.py",
-        "solve_bvp_on_mesh",
-    ): "the status codes at its raises: split next",
 }
 
 #: module path relative to the package root -> why it is still long
 LONG_MODULES = {
-    "numerics/crosscheck/shooting.py": "the shooting baseline: split next",
     "numerics/solvers/cavitation.py": "the cavitation solver: the strategy helper splits it",
     "numerics/solvers/semismooth.py": "cavitation: the strategy helper splits it",
     "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",

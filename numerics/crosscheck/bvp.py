@@ -40,7 +40,6 @@ import time
 
 import numpy as np
 from scipy.integrate import solve_bvp
-from scipy.interpolate import CubicSpline
 
 from ..errors import ConvergenceError, Status
 from ..models.full_sommerfeld import FULL_SOMMERFELD
@@ -51,151 +50,38 @@ from ..settings import DEFAULT_SETTINGS, SolverSettings
 from ..solution import Solution
 from ..solvers.strategy import solve_newton
 from ..solvers.truncation import ORDER, WIDENS, extension_nodes
+from .bvp_problem import bvp_functions, bvp_scalars, collocation_residual, references, run_bvp
 from .fixed_mesh import DiscreteSolution
 
-__all__ = ["MAX_WIDENINGS", "collocation_residual", "solve_bvp_method", "solve_bvp_on_mesh"]
+__all__ = ["MAX_WIDENINGS", "solve_bvp_method", "solve_bvp_on_mesh"]
 
 MAX_WIDENINGS = 3  # the 2X solution replaces the solution at most this many times
 
 
-def _system(params: Params, model: Model, xa: float, xb: float, pg, dpg, Lg):
-    """y = (p - pg(x), Lam - Lg(x)) with Lg' = pg: only the (small) departures from a
-    reference are states, so collocation residuals are not swamped by rounding in
-    differences of O(1) values on tiny intervals."""
-
-    def film(x, y, c):
-        return model.film(y[0] + pg(x), model.surface(x, params), c)
-
-    def fun(x, y, k):
-        c, H = k
-        return np.vstack([model.flux(film(x, y, c), H, params)[0] - dpg(x), y[0]])
-
-    def fun_jac(x, y, k):
-        c, H = k
-        _, Fh, FH = model.flux(film(x, y, c), H, params)
-        n = x.size
-        dfdy = np.zeros((2, 2, n))
-        dfdy[0, 0] = Fh
-        dfdy[1, 0] = 1.0
-        dfdk = np.zeros((2, 2, n))
-        dfdk[0, 0] = -Fh
-        dfdk[0, 1] = FH
-        return dfdy, dfdk
-
-    def bc(ya, yb, k):
-        c, H = k
-        Ta = model.pressure_tail(xa, c, H, params)[0]
-        Tb = model.pressure_tail(xb, c, H, params)[0]
-        W = model.load_tail(xa, xb, c, H, params)[0]
-        return np.array(
-            [
-                ya[0] + pg(xa) - Ta,
-                ya[1] + Lg(xa),
-                yb[0] + pg(xb) - Tb,
-                yb[1] + Lg(xb) + W - model.load,
-            ]
-        )
-
-    def bc_jac(ya, yb, k):
-        c, H = k
-        _, Tac, Tah = model.pressure_tail(xa, c, H, params)
-        _, Tbc, Tbh = model.pressure_tail(xb, c, H, params)
-        _, Wc, Wh = model.load_tail(xa, xb, c, H, params)
-        dya = np.array([[1.0, 0], [0, 1.0], [0, 0], [0, 0]])
-        dyb = np.array([[0, 0], [0, 0], [1.0, 0], [0, 1.0]])
-        dk = np.array([[-Tac, -Tah], [0, 0], [-Tbc, -Tbh], [Wc, Wh]])
-        return dya, dyb, dk
-
-    return fun, fun_jac, bc, bc_jac
+_FIXED = "solve_bvp on a fixed mesh"
 
 
-def _forces(sol, c, H, params: Params, model: Model, pg):
-    """Simpson on solve_bvp's mesh with midpoint values from its C1 interpolant."""
-    x = sol.x
-    sol_p = sol.sol
-    xm = 0.5 * (x[:-1] + x[1:])
-    d = np.diff(x)
-
-    def tri(f):
-        return d * (f(x[:-1]) + 4 * f(xm) + f(x[1:])) / 6.0
-
-    def pfun(t):
-        return sol_p(t)[0] + pg(t)
-
-    def hfun(t):
-        return model.film(pfun(t), model.surface(t, params), c)
-
-    wall = tri(lambda t: model.wall_drag(hfun(t), H, params)).sum()
-    shear_i = tri(lambda t: model.shear_drag(hfun(t), H, params))
-    pres_i = tri(lambda t: -model.surface_slope(t, params) * pfun(t))
-    lift_i = tri(pfun)
-    a, b = x[0], x[-1]
-    left_drag = model.shear_tail(a, None, c, H, params) + model.pressure_drag_tail(
-        a, None, c, H, params
-    )
-    left_lift = model.load_tail(a, None, c, H, params)[0]
-    cum_drag = left_drag + np.concatenate([[0.0], np.cumsum(shear_i + pres_i)])
-    cum_lift = left_lift + np.concatenate([[0.0], np.cumsum(lift_i)])
-    wall += model.friction_tail(a, b, c, H, params)
-    shear = shear_i.sum() + model.shear_tail(a, b, c, H, params)
-    pres = pres_i.sum() + model.pressure_drag_tail(a, b, c, H, params)
-    lift = lift_i.sum() + model.load_tail(a, b, c, H, params)[0]
-    return wall, shear, pres, lift, cum_drag, cum_lift
-
-
-def _scalars(res, params, model, pg):
-    c, H = res.p
-    wall, shear, pres, lift, cum_drag, cum_lift = _forces(res, c, H, params, model, pg)
-    return c, H, 0.75 * wall, wall, shear, pres, lift, cum_drag, cum_lift
-
-
-def _run(params, model, refs, x, y, k, tol, max_nodes):
-    fun, fun_jac, bc, bc_jac = _system(params, model, x[0], x[-1], *refs)
+def _fixed_mesh_call(system, params: Params, x, y, k, iters: int):
+    """One solve_bvp call that may not refine x (max_nodes = x.size, a tolerance it cannot
+    meet); ConvergenceError if its Jacobian was singular or it changed the mesh."""
+    fun, fun_jac, bc, bc_jac = system
     with np.errstate(all="ignore"):
         res = solve_bvp(
-            fun,
-            bc,
-            x,
-            y,
-            p=k,
-            fun_jac=fun_jac,
-            bc_jac=bc_jac,
-            tol=tol,
-            max_nodes=max_nodes,
-            bc_tol=tol,
+            fun, bc, x, y, p=k, fun_jac=fun_jac, bc_jac=bc_jac,
+            tol=1e-13, bc_tol=1e-13, max_nodes=x.size,
+        )  # fmt: skip
+    if res.status == 2 or not np.array_equal(res.x, x):
+        why = (
+            res.message if res.status == 2 else f"changed the mesh ({x.size} -> {res.x.size} nodes)"
         )
-    if res.status != 0:
         raise ConvergenceError(
-            f"solve_bvp failed: {res.message}",
-            residual=float(np.max(res.rms_residuals)) if res.rms_residuals is not None else np.nan,
-            iterations=int(res.niter),
+            f"{_FIXED}: {why}",
+            iterations=iters + int(res.niter),
             params=params.to_dict(),
-            stage="solve_bvp",
+            stage=_FIXED,
             status=Status.BVP,
         )
     return res
-
-
-def _references(x, p):
-    """The spline reference (pg, pg', int pg) through nodal p on x (see :func:`_system`)."""
-    spline = CubicSpline(x, p)
-    return spline, spline.derivative(), spline.antiderivative()
-
-
-def collocation_residual(params: Params, model: Model, refs, x, y, k) -> float:
-    """Largest scaled residual of solve_bvp's collocation equations (Lobatto IIIA, 3 stages)
-    at the state (y, k) on nodes x, computed here from the equations (not by solve_bvp):
-
-        r_i = y_{i+1} - y_i - d_i (f_i + 4 f_m + f_{i+1})/6,
-        y_m = (y_i + y_{i+1})/2 - d_i (f_{i+1} - f_i)/8,   scaled by d_i (1 + |f_m|)."""
-    fun = _system(params, model, x[0], x[-1], *refs)[0]
-    d = np.diff(x)
-    f = fun(x, y, k)
-    xm = 0.5 * (x[:-1] + x[1:])
-    ym = 0.5 * (y[:, :-1] + y[:, 1:]) - d * (f[:, 1:] - f[:, :-1]) / 8.0
-    fm = fun(xm, ym, k)
-    r = y[:, 1:] - y[:, :-1] - d * (f[:, :-1] + 4.0 * fm + f[:, 1:]) / 6.0
-    return float(np.max(np.abs(r) / (d * (1.0 + np.abs(fm)))))
 
 
 def solve_bvp_on_mesh(
@@ -226,49 +112,28 @@ def solve_bvp_on_mesh(
     x = np.asarray(x, dtype=float)
     if x.ndim != 1 or x.size < 3 or not np.all(np.diff(x) > 0):
         raise ValueError("x must be a 1-d increasing array of at least 3 nodes")
-    refs = _references(start.x, start.p)
-    fun, fun_jac, bc, bc_jac = _system(params, model, x[0], x[-1], *refs)
+    refs = references(start.x, start.p)
+    system = bvp_functions(params, model, x[0], x[-1], *refs)
     y = np.zeros((2, x.size))
     k = np.array([start.c, start.h_star])
     iters, resid = 0, np.inf
-    stage = "solve_bvp on a fixed mesh"
     for _ in range(max_calls):
-        with np.errstate(all="ignore"):
-            res = solve_bvp(
-                fun, bc, x, y, p=k, fun_jac=fun_jac, bc_jac=bc_jac,
-                tol=1e-13, bc_tol=1e-13, max_nodes=x.size,
-            )  # fmt: skip
+        res = _fixed_mesh_call(system, params, x, y, k, iters)
         iters += int(res.niter)
-        if res.status == 2:
-            raise ConvergenceError(
-                f"{stage}: {res.message}",
-                iterations=iters,
-                params=params.to_dict(),
-                stage=stage,
-                status=Status.BVP,
-            )
-        if not np.array_equal(res.x, x):
-            raise ConvergenceError(
-                f"solve_bvp changed the mesh ({x.size} -> {res.x.size} nodes)",
-                iterations=iters,
-                params=params.to_dict(),
-                stage=stage,
-                status=Status.BVP,
-            )
         y, k = res.y, res.p
         resid = collocation_residual(params, model, refs, x, y, k)
         if resid <= residual_tol:
             break
     else:
         raise ConvergenceError(
-            f"{stage}: collocation residual {resid:.2e} > {residual_tol:g} after {max_calls} calls",
+            f"{_FIXED}: collocation residual {resid:.2e} > {residual_tol:g} after {max_calls} calls",
             residual=resid,
             iterations=iters,
             params=params.to_dict(),
-            stage=stage,
+            stage=_FIXED,
             status=Status.BVP,
         )
-    c, H, mu = _scalars(res, params, model, refs[0])[:3]
+    c, H, mu = bvp_scalars(res, params, model, refs[0])[:3]
     return DiscreteSolution(
         method="bvp",
         params=params,
@@ -290,7 +155,7 @@ def _truncation(params, model, res, refs, bvp_tol, max_nodes):
     c, H = res.p
     x = res.x
     p = res.y[0] + refs[0](x)
-    q = _scalars(res, params, model, refs[0])[:3]
+    q = bvp_scalars(res, params, model, refs[0])[:3]
     rel = np.zeros(3)
     iters = 0
     for w in WIDENS:
@@ -299,11 +164,11 @@ def _truncation(params, model, res, refs, bvp_tol, max_nodes):
         tail = [model.pressure_tail(t, c, H, params)[0] for t in np.concatenate([left, right])]
         xw = np.concatenate([left, x, right])
         pw = np.concatenate([tail[: left.size], p, tail[left.size :]])
-        refs_w = _references(xw, pw)
-        wide = _run(params, model, refs_w, xw, np.zeros((2, xw.size)), res.p, bvp_tol, max_nodes)
+        refs_w = references(xw, pw)
+        wide = run_bvp(params, model, refs_w, xw, np.zeros((2, xw.size)), res.p, bvp_tol, max_nodes)
         iters += int(wide.niter)
         safety = 1.0 / (1.0 - w**-ORDER)
-        q_w = _scalars(wide, params, model, refs_w[0])[:3]
+        q_w = bvp_scalars(wide, params, model, refs_w[0])[:3]
         rel = np.maximum(rel, safety * relative_errors(q, q_w))
     return float(rel.max()), wide, refs_w, iters
 
@@ -319,21 +184,47 @@ def solve_bvp_method(
     t0 = time.perf_counter()
     max_nodes = settings.bvp_max_nodes
     guess = solve_newton(params, tol=settings.bvp_guess_tol, settings=settings, model=model)
-    x = guess.x  # the loose-tolerance mesh: it resolves the pattern and the films
-    refs = _references(x, guess.p)
+    refs = references(guess.x, guess.p)  # the loose mesh resolves the pattern and the films
+    res2, err, bvp_tol, iters = _tighten(params, model, refs, guess, tol, settings)
+    # far-field truncation (module docstring); widen where it exceeds tol/2
+    for _ in range(MAX_WIDENINGS):
+        err_trunc, wide, refs_w, it = _truncation(params, model, res2, refs, bvp_tol, max_nodes)
+        iters += it
+        if err_trunc <= 0.5 * tol:
+            break
+        res2, refs = wide, refs_w
+    else:
+        raise ConvergenceError(
+            f"solve_bvp: far-field truncation {err_trunc:.2e} above tol/2 = {0.5 * tol:.1e} "
+            f"after {MAX_WIDENINGS} domain doublings (|x| <= {res2.x[-1]:g})",
+            residual=err_trunc,
+            iterations=iters,
+            params=params.to_dict(),
+            stage="solve_bvp truncation",
+            status=Status.TRUNCATION,
+        )
+    # the mesh and the far-field truncation errors add
+    return _solution(params, model, res2, refs, err + err_trunc, iters, time.perf_counter() - t0)
+
+
+def _tighten(params: Params, model: Model, refs, guess: Solution, tol: float, settings):
+    """solve_bvp from the guess at tol, tol/10, ... until two rounds agree to tol: (the last
+    result, their relative difference, its solve_bvp tol, iterations)."""
+    max_nodes = settings.bvp_max_nodes
+    x = guess.x
     y = np.zeros((2, x.size))
     k = np.array([guess.c, guess.h_star])
     # solve_bvp's tol bounds the relative collocation residual, not the error in the
     # scalars: tighten it by 10x per round until successive rounds agree to tol.
     bvp_tol = tol
-    res_prev = _run(params, model, refs, x, y, k, bvp_tol, max_nodes)
-    q_prev = _scalars(res_prev, params, model, refs[0])
+    res_prev = run_bvp(params, model, refs, x, y, k, bvp_tol, max_nodes)
+    q_prev = bvp_scalars(res_prev, params, model, refs[0])
     iters = int(res_prev.niter)
     for _ in range(settings.bvp_rounds):
         bvp_tol /= 10.0
-        res2 = _run(params, model, refs, res_prev.x, res_prev.y, res_prev.p, bvp_tol, max_nodes)
+        res2 = run_bvp(params, model, refs, res_prev.x, res_prev.y, res_prev.p, bvp_tol, max_nodes)
         iters += int(res2.niter)
-        q2 = _scalars(res2, params, model, refs[0])
+        q2 = bvp_scalars(res2, params, model, refs[0])
         err = max_relative_error(q2[:3], q_prev[:3])
         if err <= tol:
             break
@@ -347,26 +238,14 @@ def solve_bvp_method(
             stage="solve_bvp refinement",
             status=Status.BVP,
         )
-    # far-field truncation (module docstring); widen where it exceeds tol/2
-    for _ in range(MAX_WIDENINGS):
-        err_trunc, wide, refs_w, it = _truncation(params, model, res2, refs, bvp_tol, max_nodes)
-        iters += it
-        if err_trunc <= 0.5 * tol:
-            break
-        res2, refs = wide, refs_w
-        q2 = _scalars(res2, params, model, refs[0])
-    else:
-        raise ConvergenceError(
-            f"solve_bvp: far-field truncation {err_trunc:.2e} above tol/2 = {0.5 * tol:.1e} "
-            f"after {MAX_WIDENINGS} domain doublings (|x| <= {res2.x[-1]:g})",
-            residual=err_trunc,
-            iterations=iters,
-            params=params.to_dict(),
-            stage="solve_bvp truncation",
-            status=Status.TRUNCATION,
-        )
-    err += err_trunc  # the mesh and the far-field truncation errors add
-    c2, H2, mu2, wall, shear, pres, lift, cum_drag, cum_lift = q2
+    return res2, err, bvp_tol, iters
+
+
+def _solution(params: Params, model: Model, res2, refs, err: float, iters: int, wall_s: float):
+    """The Solution of the solve_bvp result ``res2`` with the estimate ``err``."""
+    c2, H2, mu2, wall, shear, pres, lift, cum_drag, cum_lift = bvp_scalars(
+        res2, params, model, refs[0]
+    )
     xs = res2.x
     ps = res2.y[0] + refs[0](xs)
     return Solution(
@@ -386,7 +265,7 @@ def solve_bvp_method(
         error_estimate=float(err),
         nodes=int(xs.size),
         iterations=iters,
-        wall_s=time.perf_counter() - t0,
+        wall_s=wall_s,
         cumulative_drag_values=cum_drag,
         cumulative_lift_values=cum_lift,
     )

@@ -97,12 +97,12 @@ def _integrands(mesh: Mesh, z: np.ndarray, params: Params, model: Model):
         "shear": (shear(v["hL"]), shear(v["hm"]), shear(v["hR"])),
         "pressure": (-sL * p[:-1], -sM * v["pm"], -sR * p[1:]),
         "p": (p[:-1], v["pm"], p[1:]),
-        "hermite_load": hermite_load(mesh, p, v["FL"], v["FR"]),
+        "hermite_load": hermite_load(mesh.d, p, v["FL"], v["FR"]),
     }
 
 
 def _simpson(mesh, triple):
-    return simpson(mesh, *triple)
+    return simpson(mesh.d, *triple)
 
 
 def forces(

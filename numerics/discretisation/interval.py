@@ -25,22 +25,21 @@ from .mesh import Mesh
 __all__ = ["hermite_load", "hermite_midpoint", "interval_values", "min_film", "simpson"]
 
 
-def hermite_midpoint(mesh: Mesh, p, FL, FR):
+def hermite_midpoint(d, p, FL, FR):
     """p_m = (p_i + p_{i+1})/2 + d_i (F_i - F_{i+1})/8: the cubic Hermite interpolant of p
-    at each interval's midpoint, shape (n,)."""
-    return 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 8.0
+    at each interval's midpoint, shape (n,) (d the interval widths)."""
+    return 0.5 * (p[:-1] + p[1:]) + d * (FL - FR) / 8.0
 
 
-def simpson(mesh: Mesh, fL, fm, fR):
+def simpson(d, fL, fm, fR):
     """d_i (f_i + 4 f_m + f_{i+1})/6 on each interval, shape (n,): Simpson's rule with the
-    Hermite midpoint values (the collocation row's quadrature and the force integrals')."""
-    return mesh.d * (fL + 4.0 * fm + fR) / 6.0
+    midpoint values (the collocation row's quadrature and the force integrals')."""
+    return d * (fL + 4.0 * fm + fR) / 6.0
 
 
-def hermite_load(mesh: Mesh, p, FL, FR):
+def hermite_load(d, p, FL, FR):
     """Q_i = d_i (p_i + p_{i+1})/2 + d_i^2 (F_i - F_{i+1})/12: the exact integral of the
     cubic Hermite interpolant of p over each interval, shape (n,)."""
-    d = mesh.d
     return d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0
 
 
@@ -58,7 +57,7 @@ def interval_values(mesh: Mesh, p, c, H, params: Params, model: Model = FULL_SOM
     hR = model.film(p[1:], mesh.g[1:], cl)
     FL, FhL, FHL = model.flux(hL, Hl, params)
     FR, FhR, FHR = model.flux(hR, Hl, params)
-    pm = hermite_midpoint(mesh, p, FL, FR)
+    pm = hermite_midpoint(mesh.d, p, FL, FR)
     hm = model.film(pm, mesh.gm, cl)
     Fm, Fhm, FHm = model.flux(hm, Hl, params)
     return {
@@ -89,4 +88,4 @@ def min_film(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMM
         return hmin
     FL = model.flux(hL, H[:-1], params)[0]
     FR = model.flux(hR, H[:-1], params)[0]
-    return min(hmin, model.film(hermite_midpoint(mesh, p, FL, FR), mesh.gm, cc).min())
+    return min(hmin, model.film(hermite_midpoint(mesh.d, p, FL, FR), mesh.gm, cc).min())

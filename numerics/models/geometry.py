@@ -19,20 +19,26 @@ from ..params import Params
 __all__ = ["cylinder", "cylinder_slope", "surface", "surface_slope"]
 
 
+def _points(x):
+    """x as a float array; a float as it is (the same values, without an array's cost: the
+    shooting integrator evaluates one point at a time)."""
+    return x if isinstance(x, float) else np.asarray(x, dtype=float)
+
+
 def cylinder(x: np.ndarray, params: Params) -> np.ndarray:
     """x^2: the smooth cylinder (g without the pattern)."""
-    x = np.asarray(x, dtype=float)
+    x = _points(x)
     return x * x
 
 
 def cylinder_slope(x: np.ndarray, params: Params) -> np.ndarray:
     """2x: the slope of the smooth cylinder."""
-    return 2.0 * np.asarray(x, dtype=float)
+    return 2.0 * _points(x)
 
 
 def surface(x: np.ndarray, params: Params) -> np.ndarray:
     """g(x) = x^2 + (beta/2) cos(pi x/alpha + phase): the cylinder profile without c."""
-    x = np.asarray(x, dtype=float)
+    x = _points(x)
     if params.beta == 0.0:
         return x * x
     return x * x + 0.5 * params.beta * np.cos(params.k * x + params.phase)
@@ -40,7 +46,7 @@ def surface(x: np.ndarray, params: Params) -> np.ndarray:
 
 def surface_slope(x: np.ndarray, params: Params) -> np.ndarray:
     """g'(x) = 2x - (pi beta/(2 alpha)) sin(pi x/alpha + phase)."""
-    x = np.asarray(x, dtype=float)
+    x = _points(x)
     if params.beta == 0.0:
         return 2.0 * x
     return 2.0 * x - 0.5 * params.beta * params.k * np.sin(params.k * x + params.phase)

@@ -40,13 +40,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
+from ..models.model import LOAD
 from ..params import check_finite, check_positive
 from .bracketed_roots import sign_change_roots
 
 __all__ = ["DRY_LOAD", "DryContact", "dry_contact"]
 
-#: The dimensionless load int p dx of every solution.
-DRY_LOAD = 4.0 / 3.0
+#: The dimensionless load int p dx of every solution (the models' LOAD).
+DRY_LOAD = LOAD
 
 _MAX_EXTREMA = 20_000_000  # refuse problems whose contact zone holds more pattern extrema
 _C_MARGIN = 1e-3  # widen the provable c bracket so its ends are strict
@@ -261,6 +262,50 @@ def _version() -> str:
     return __version__
 
 
+def _load_balance(alpha: float, beta: float, phase: float, tol: float):
+    """(c, brentq iterations, patch left ends, patch right ends) with W(c) = 4/3, beta != 0
+    (module docstring, step 3)."""
+    b2 = 0.5 * abs(beta)
+    c_lo, c_hi = 1.0 - b2 - _C_MARGIN, 1.0 + b2 + _C_MARGIN
+    # f < c + |beta|/2 - x^2 < 0 for |x| >= x_max and every c <= c_hi
+    x_max = 1.01 * math.sqrt(c_hi + b2) + alpha
+    nodes = _extrema(alpha, beta, phase, x_max)
+
+    def residual(c):
+        left, right = _patches(c, nodes, alpha, beta, phase)
+        return _load(c, left, right, alpha, beta, phase) - DRY_LOAD
+
+    c, info = brentq(
+        residual,
+        c_lo,
+        c_hi,
+        xtol=tol,
+        rtol=max(tol, 4.0 * np.finfo(float).eps),
+        maxiter=500,
+        full_output=True,
+        disp=False,
+    )
+    if not info.converged:
+        raise RuntimeError(
+            f"dry contact: load balance did not converge ({info.flag}) after "
+            f"{info.iterations} iterations at alpha={alpha!r}, beta={beta!r}, "
+            f"phase={phase!r}; last c={c!r}"
+        )
+    c, iterations = float(c), int(info.iterations)
+    left, right = _patches(c, nodes, alpha, beta, phase)
+    # polish: W'(c) = total contact width exactly, so Newton steps from the brentq answer
+    # converge quadratically; keep a step only if it reduces the load residual
+    res = _load(c, left, right, alpha, beta, phase) - DRY_LOAD
+    for _ in range(2):
+        c_new = c - res / float(np.sum(right - left))
+        l_new, r_new = _patches(c_new, nodes, alpha, beta, phase)
+        res_new = _load(c_new, l_new, r_new, alpha, beta, phase) - DRY_LOAD
+        if not abs(res_new) < abs(res):
+            break
+        c, left, right, res = c_new, l_new, r_new, res_new
+    return c, iterations, left, right
+
+
 def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
     """Dry contact of the patterned cylinder on the Winkler coating (the lam -> 0 limit).
 
@@ -314,44 +359,7 @@ def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
         c, iterations = 1.0, 0
         left, right = np.array([-1.0]), np.array([1.0])
     else:
-        b2 = 0.5 * abs(beta)
-        c_lo, c_hi = 1.0 - b2 - _C_MARGIN, 1.0 + b2 + _C_MARGIN
-        # f < c + |beta|/2 - x^2 < 0 for |x| >= x_max and every c <= c_hi
-        x_max = 1.01 * math.sqrt(c_hi + b2) + alpha
-        nodes = _extrema(alpha, beta, phase, x_max)
-
-        def residual(c):
-            left, right = _patches(c, nodes, alpha, beta, phase)
-            return _load(c, left, right, alpha, beta, phase) - DRY_LOAD
-
-        c, info = brentq(
-            residual,
-            c_lo,
-            c_hi,
-            xtol=tol,
-            rtol=max(tol, 4.0 * np.finfo(float).eps),
-            maxiter=500,
-            full_output=True,
-            disp=False,
-        )
-        if not info.converged:
-            raise RuntimeError(
-                f"dry contact: load balance did not converge ({info.flag}) after "
-                f"{info.iterations} iterations at alpha={alpha!r}, beta={beta!r}, "
-                f"phase={phase!r}; last c={c!r}"
-            )
-        c, iterations = float(c), int(info.iterations)
-        left, right = _patches(c, nodes, alpha, beta, phase)
-        # polish: W'(c) = total contact width exactly, so Newton steps from the brentq answer
-        # converge quadratically; keep a step only if it reduces the load residual
-        res = _load(c, left, right, alpha, beta, phase) - DRY_LOAD
-        for _ in range(2):
-            c_new = c - res / float(np.sum(right - left))
-            l_new, r_new = _patches(c_new, nodes, alpha, beta, phase)
-            res_new = _load(c_new, l_new, r_new, alpha, beta, phase) - DRY_LOAD
-            if not abs(res_new) < abs(res):
-                break
-            c, left, right, res = c_new, l_new, r_new, res_new
+        c, iterations, left, right = _load_balance(alpha, beta, phase, tol)
 
     widths = right - left
     total = float(np.sum(widths))
