@@ -51,6 +51,7 @@ from ..errors import ConvergenceError, Status
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..params import Params
 from ..reduced.dry_contact import dry_contact
+from ..reduced.rigid import rigid_gap
 from ..relative_error import max_relative_error
 from ..settings import DEFAULT_SETTINGS
 from ..solution import Solution
@@ -70,11 +71,12 @@ ESTIMATE_SAFETY = 2.0
 def _guess(params: Params) -> tuple[float, float]:
     """Start (c, h*): the rigid fixed-load law at large lam, the dry contact at small lam.
 
-    Rigid: |c| = (pi lam^2/128)^(2/7), h* = 4|c|/3 (asymptotics.large_lambda.laws,
+    Rigid: |c| = (pi lam^2/128)^(2/7) (:func:`~softlube.numerics.reduced.rigid.rigid_gap`),
+    h* = 4|c|/3 (asymptotics.large_lambda.laws,
     small_deformation.flux_height(0)); dry: c of :func:`dry_contact`, h* = sqrt(2/27) lam^(1/2)
     (asymptotics.small_lambda.hstar_prefactor). In between, log-linear in lam."""
     lam = params.lam
-    ac = (math.pi * lam * lam / 128.0) ** (2.0 / 7.0)
+    ac = rigid_gap(lam)
     rigid = (-ac, 4.0 * ac / 3.0)
     c_dry = dry_contact(params.alpha, params.beta, params.phase).c
     dry = (c_dry, math.sqrt(2.0 / 27.0 * lam))

@@ -39,7 +39,7 @@ import numpy as np
 from ..params import Params
 from ..solution import Solution
 
-__all__ = ["rigid_constants", "rigid_error", "solve_rigid"]
+__all__ = ["rigid_constants", "rigid_error", "rigid_gap", "rigid_pressure", "solve_rigid"]
 
 PI = math.pi
 # asymptotics.small_deformation.drag_coefficients() -> (2 pi, 0, -441 pi/640)
@@ -55,6 +55,20 @@ S4 = -2002319593.0 / 551936000.0
 # asymptotics.two_scale.coefficient("L", 2) / L0 = (3 pi/2)/(3 pi/8) = 4: the eps^2 effect
 # (2/7)*4 = 8/7 on C (the largest of C, h*, mu)
 PATTERN_C_EPS2 = 8.0 / 7.0
+
+
+def rigid_gap(lam: float) -> float:
+    """C0 = |c| = (L0 lam^2/48)^(2/7) = (pi lam^2/128)^(2/7): the gap of the rigid cylinder
+    at leading order (the fixed-load law with L = L0); its flux height is S0 C0 = 4 C0/3.
+    The solvers start their paths here at large lam."""
+    return (PI * lam * lam / 128.0) ** (2.0 / 7.0)
+
+
+def rigid_pressure(x, lam: float, C: float):
+    """p = (lam C^(-3/2)/6) P0(x/C^(1/2)), P0 = -2X/(1+X^2)^2: the leading-order pressure of
+    the rigid cylinder at gap C (the coating moving toward +x, the inlet at x < 0)."""
+    X = x / math.sqrt(C)
+    return (lam * C**-1.5 / 6.0) * (-2.0 * X / (1.0 + X**2) ** 2)
 
 
 def rigid_constants() -> dict:
@@ -109,7 +123,7 @@ def _expansion(lam: float):
             f"lam must be >= {LAM_MIN:.4g} for model='rigid' (the small-deformation "
             f"expansion in Lambda0^2 breaks down below), got {lam!r}"
         )
-    C0 = (L0 * lam * lam / 48.0) ** (2.0 / 7.0)
+    C0 = rigid_gap(lam)
     t = (lam / (6.0 * C0**2.5)) ** 2
     return C0, t
 
@@ -142,7 +156,7 @@ def solve_rigid(params: Params, tol: float = 1e-8) -> Solution:
     H = S0 * C0 * (1.0 + H1 * t)
     X = np.linspace(-30.0, 30.0, 601)
     x = math.sqrt(C) * X
-    p = lam / (6.0 * C**1.5) * (-2.0 * X / (1.0 + X * X) ** 2)
+    p = rigid_pressure(x, lam, C)
     h = C * (1.0 + X * X) + p
     load = 4.0 / 3.0  # imposed (the expansion satisfies it to O(t^2))
     return Solution(

@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from ...numerics import Params, dry_contact
+from ...numerics.models.full_sommerfeld import wall_drag
 from ...numerics.sweeps.sweep import sweep
 from .data import TOL, FigureData
 
@@ -186,7 +187,7 @@ def wall_drag_cumulative(sol):
     tail 2 lam/(3 |x_0|) (h ~ x^2 there). Equal to the cylinder form at x = +inf by the
     momentum balance over the film."""
     x, h, lam, hs = sol.x, sol.h, sol.params.lam, sol.h_star
-    f = lam * (4 * h - 3 * hs) / (6 * h * h)
+    f = wall_drag(h, hs, sol.params)
     return 2 * lam / (3 * abs(x[0])) + np.concatenate(
         ([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(x)))
     )
