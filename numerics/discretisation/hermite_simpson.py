@@ -38,7 +38,7 @@ a mesh, the parameters and the model: it is what Newton and continuation solve.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -149,6 +149,14 @@ class System:
     mesh: Mesh
     params: Params
     model: Model = FULL_SOMMERFELD
+    #: the far-field end terms of the compiled rows (:func:`evaluate`), computed when the
+    #: system is built: they depend on the mesh's ends and the pattern only
+    ends: far_field.EndTerms | None = field(default=None, init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        if compiled(self.model):
+            ends = far_field.end_terms(self.mesh.x[0], self.mesh.x[-1], self.params)
+            object.__setattr__(self, "ends", ends)
 
     @classmethod
     def build(cls, x, params: Params, model: Model = FULL_SOMMERFELD) -> System:
@@ -168,7 +176,8 @@ class System:
 
     def residual(self, z, jacobian: bool = True):
         """(r, J): residual, shape like z, and the bordered Jacobian (None if not asked)."""
-        return residual_and_jacobian(self.mesh, z, self.params, jacobian, self.model)
+        ev = evaluate(self.mesh, z, self.params, self.model, self.ends)
+        return ev.r, (jacobian_of(ev) if jacobian else None)
 
     def admissible(self, z) -> bool:
         """h > 0 at every node and Hermite midpoint."""
@@ -177,7 +186,7 @@ class System:
     def trial(self, z):
         """(r, state) at z if z is admissible (h > 0 at nodes and midpoints), else
         (None, None); ``jacobian(state)`` is the Jacobian there without re-evaluating."""
-        ev = evaluate(self.mesh, z, self.params, self.model)
+        ev = evaluate(self.mesh, z, self.params, self.model, self.ends)
         if not ev.h_min > 0.0:
             return None, None
         return ev.r, ev
@@ -241,11 +250,19 @@ def compiled(model: Model) -> bool:
     )
 
 
-def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMMERFELD):
+def evaluate(
+    mesh: Mesh,
+    z: np.ndarray,
+    params: Params,
+    model: Model = FULL_SOMMERFELD,
+    ends: far_field.EndTerms | None = None,
+):
     """The residual r(z) and the smallest film over nodes and Hermite midpoints, as an
     :class:`Evaluation` (:func:`jacobian_of` assembles the Jacobian from it). The
     full-Sommerfeld rows run compiled (:func:`softlube.numerics.discretisation.kernels.hs_rows`, the same floating-point
-    operations as :func:`evaluate_arrays`, which serves any other model)."""
+    operations as :func:`evaluate_arrays`, which serves any other model); ``ends``: the
+    mesh's :func:`~softlube.numerics.models.far_field.end_terms` for params (computed here when
+    None; :class:`System` computes them once)."""
     if not compiled(model):
         return evaluate_arrays(mesh, z, params, model)
     lam = params.lam
@@ -254,12 +271,11 @@ def evaluate(mesh: Mesh, z: np.ndarray, params: Params, model: Model = FULL_SOMM
     cc = z[-1]
     r = np.empty(2 * n + 3)
     h_min, qsum = kernels.hs_rows(mesh.d, mesh.g, mesh.gm, z, lam, r, np.empty(n))
-    pattern = (params.beta, params.alpha, params.phase)
-    if mesh.ends is None or mesh.ends[0] != pattern:
-        mesh.ends = (pattern, far_field.end_terms(mesh.x[0], mesh.x[-1], params))
+    if ends is None:
+        ends = far_field.end_terms(mesh.x[0], mesh.x[-1], params)
     with np.errstate(all="ignore"):
         (T0, T0c, T0h), (Tn, Tnc, Tnh), (W, Wc, Wh) = far_field.end_tails(
-            mesh.ends[1], cc, z[1], z[-2], params
+            ends, cc, z[1], z[-2], params
         )
         r[0] = z[0] - T0
         r[2 * n + 1] = z[-3] - Tn

@@ -15,7 +15,7 @@ class Mesh:
     """Nodes x (shape (n+1,)), interval widths d and midpoints xm (shape (n,)), and the
     cylinder profile g at the nodes and gm at the midpoints."""
 
-    __slots__ = ("d", "ends", "g", "gm", "x", "xm")
+    __slots__ = ("d", "g", "gm", "x", "xm")
 
     def __init__(self, x: np.ndarray, g: np.ndarray, gm: np.ndarray):
         self.x = x
@@ -23,7 +23,6 @@ class Mesh:
         self.xm = 0.5 * (x[:-1] + x[1:])
         self.g = g
         self.gm = gm
-        self.ends = None  # (pattern, far_field.EndTerms) cached by hermite_simpson.evaluate
 
 
 def make_mesh(x, params: Params, model: Model = FULL_SOMMERFELD) -> Mesh:

@@ -48,11 +48,14 @@ def newton(
     max_iter: int | None = None,
     stage: str = "newton",
     settings: SolverSettings = DEFAULT_SETTINGS,
+    residual_floor: float | None = None,
 ) -> NewtonResult:
     """Solve r(z) = 0 from z0. Raises ConvergenceError with diagnostics on failure.
 
     ``step_tol`` and ``max_iter`` default to ``settings.newton_step_tol`` and
-    ``settings.newton_max_iter``."""
+    ``settings.newton_max_iter``. ``residual_floor``: a residual max-norm at or below which
+    the iterate counts as converged whatever its step (a badly conditioned system's steps
+    can stay above step_tol at rounding level); None: the step decides alone."""
     step_tol = settings.newton_step_tol if step_tol is None else step_tol
     max_iter = settings.newton_max_iter if max_iter is None else max_iter
     sigma, t_min = settings.line_search_decrease, settings.line_search_min
@@ -95,7 +98,7 @@ def newton(
                 status=Status.NON_FINITE_STEP,
             )
         t = 1.0
-        full = system.step_size(dz, z)
+        full = _step(system, dz, z, rnorm, residual_floor)
         log.debug("%s: iteration %d, residual %.3e, step %.3e", stage, it, rnorm, full)
         if full < 1e3 * step_tol:  # at rounding level the residual need not decrease
             z = z + dz
@@ -126,7 +129,7 @@ def newton(
                     stage=stage,
                     status=Status.LINE_SEARCH,
                 )
-        step = t * system.step_size(dz, z)
+        step = t * _step(system, dz, z, rn_try, residual_floor)
         z = z_try
         r, J, rnorm = r_try, jacobian(state), rn_try
         if t == 1.0 and step < step_tol:
@@ -139,6 +142,14 @@ def newton(
         stage=stage,
         status=Status.NEWTON_ITERATIONS,
     )
+
+
+def _step(system, dz, z, rnorm: float, residual_floor: float | None) -> float:
+    """The system's scaled step, 0 once the residual (at the iterate the step is judged
+    from) is at the floor."""
+    if residual_floor is not None and rnorm <= residual_floor:
+        return 0.0
+    return system.step_size(dz, z)
 
 
 class _Trial:
