@@ -1,9 +1,7 @@
 """Mass conservation and wall time of one cavitating solve.
 
     python benchmarks/cavitation_mass.py [LAM ALPHA BETA] [--tol 1e-6] [--p-cav 0]
-                                         [--log] [--pattern-first]
-                                         [--pattern-lam-min LAM_P] [--phase PHASE]
-                                         [--arclength]
+                                         [--log] [--phase PHASE] [--arclength]
 
 Solves the scene (default lam = 5, alpha = 0.1, beta = 1) with
 ``solve_cavitation(..., check_mass=False)`` and prints c, h*, mu, the node count, the error
@@ -12,12 +10,8 @@ max |theta h/h* - 1| over its cavitated nodes (in a cavity p' = 0 and the flux i
 theta h = h*), together with the largest |p - p_cav| where theta < 1 and the largest
 1 - theta where p > p_cav (the complementarity). ``--log`` prints every continuation step
 (parameter, Newton iterations, nodes, seconds since the start; the arclength steps in
-beta too); ``--pattern-first`` switches
-the pattern on at lam0 = 100 before the lam leg (``cavitation_solver.PATTERN_AT_TARGET =
-False``, the previous strategy); ``--pattern-lam-min`` sets
-``cavitation_solver.PATTERN_LAM_MIN`` (the pattern switched on at max(lam, LAM_P));
-``--arclength`` turns on pseudo-arclength in beta at a stall of the beta leg
-(``cavitation_solver.ARCLENGTH_BETA``, off by default: numerics/NOTES.md).
+beta too); ``--arclength`` turns on pseudo-arclength in beta at a stall of the beta leg
+(``settings.cavitation.arclength_beta``, off by default).
 """
 
 from __future__ import annotations
@@ -26,6 +20,7 @@ import argparse
 import logging
 import os
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -42,27 +37,25 @@ def main(argv=None):
     ap.add_argument("--p-cav", type=float, default=0.0)
     ap.add_argument("--save", help="write x, p, h, theta, c, h* to this .npz")
     ap.add_argument("--log", action="store_true", help="print every continuation step")
-    ap.add_argument("--pattern-first", action="store_true", help="the previous leg order")
-    ap.add_argument("--pattern-lam-min", type=float, help="cavitation_solver.PATTERN_LAM_MIN")
     ap.add_argument("--phase", type=float, default=0.0, help="the pattern's phase")
     ap.add_argument(
-        "--arclength", action="store_true", help="cavitation_solver.ARCLENGTH_BETA = True"
+        "--arclength", action="store_true", help="settings.cavitation.arclength_beta = True"
     )
     a = ap.parse_args(argv)
-    if a.pattern_lam_min is not None:
-        cs.PATTERN_LAM_MIN = a.pattern_lam_min
     if a.log:
         logging.basicConfig(format="%(relativeCreated)9.0f ms %(message)s")
         cs.log.setLevel(logging.INFO)
         ca.log.setLevel(logging.INFO)
-    if a.pattern_first:
-        cs.PATTERN_AT_TARGET = False
-    if a.arclength:
-        cs.ARCLENGTH_BETA = True
+    cav = replace(n.DEFAULT_SETTINGS.cavitation, arclength_beta=a.arclength)
+    settings = replace(n.DEFAULT_SETTINGS, cavitation=cav)
     lam, alpha, beta = a.scene if a.scene else (5.0, 0.1, 1.0)
     t0 = time.perf_counter()
     s = solve_cavitation(
-        n.Params(lam, alpha, beta, a.phase), tol=a.tol, p_cav=a.p_cav, check_mass=False
+        n.Params(lam, alpha, beta, a.phase),
+        tol=a.tol,
+        p_cav=a.p_cav,
+        settings=settings,
+        check_mass=False,
     )
     wall = time.perf_counter() - t0
     print(

@@ -18,6 +18,7 @@ rows' scaling sets it, numerics/NOTES.md), so read it against a well-posed neigh
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 
 import numpy as np
 import scipy.sparse as sps
@@ -28,7 +29,6 @@ from softlube.numerics.discretisation.cavitation_rows import pack, residual_and_
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.errors import ConvergenceError
 from softlube.numerics.reference_problems import random_box
-from softlube.numerics.solvers import cavitation as cs
 
 
 def _index(count: int, seed: int, lam: float) -> int:
@@ -64,9 +64,14 @@ def main(argv=None):
     a = ap.parse_args(argv)
     for params in POINTS:
         for lam0 in a.lam0:
-            cs.LAM_RIGID = lam0
+            cav = replace(n.DEFAULT_SETTINGS.cavitation, lam_rigid=lam0)
             try:
-                s = n.solve(params, tol=1e-6, model="cavitation")
+                s = n.solve(
+                    params,
+                    tol=1e-6,
+                    model="cavitation",
+                    settings=replace(n.DEFAULT_SETTINGS, cavitation=cav),
+                )
             except ConvergenceError as exc:
                 print(f"{params} lam0={lam0:g}: ConvergenceError {exc}")
                 continue

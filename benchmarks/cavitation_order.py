@@ -43,8 +43,9 @@ def quantities(params, sol, k: int):
     path = cs._Path(sol.p_cav, 1.0, DEFAULT_SETTINGS)
     path.eps = 0.0
     path.cavity_weight = 1.0  # the scheme's reformation rows, as at the solver's target
-    m, z = path.solve(m, z, params, "order study", step_tol=1e-13, max_iter=60)
-    return cs._scalars(m, z, params, sol.p_cav), m.x.size
+    m, z = path.solve(m, z, params, "order study", 1e-13, max_iter=60)
+    rounding = DEFAULT_SETTINGS.cavitation.front_p_rounding
+    return cs._scalars(m, z, params, sol.p_cav, rounding), m.x.size
 
 
 def main(argv=None):

@@ -1,16 +1,166 @@
-"""Every budget and tolerance of the full solver, in one frozen record.
+"""Every budget and tolerance of the solvers, in frozen records.
 
-The defaults are the values the solver was tuned and tested with (numerics/NOTES.md); a
-caller changes one with ``dataclasses.replace(DEFAULT_SETTINGS, name=value)`` and passes it
-to :func:`softlube.numerics.solve`. Each field says why it has its value.
+The defaults are the values the solvers were tuned and tested with (numerics/NOTES.md); a
+caller changes one with ``dataclasses.replace(DEFAULT_SETTINGS, name=value)`` (the
+cavitation model's with ``replace(DEFAULT_SETTINGS, cavitation=replace(
+DEFAULT_SETTINGS.cavitation, name=value))``) and passes it to
+:func:`softlube.numerics.solve`. Each field says why it has its value.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 
-__all__ = ["DEFAULT_SETTINGS", "SolverSettings"]
+__all__ = ["DEFAULT_SETTINGS", "CavitationSettings", "SolverSettings"]
+
+
+@dataclass(frozen=True)
+class CavitationSettings:
+    """Tuning values specific to the cavitation model's solve (the mass-conserving
+    Elrod-Adams rows and their semismooth Newton); the shared ones (start mesh, path
+    accuracy, refinement rounds, node limit, x_hat) are the :class:`SolverSettings` fields."""
+
+    # -- start and path ------------------------------------------------------------------
+    lam_rigid: float = 100.0
+    """Start speed lam0 = max(lam, lam_rigid): the rigid Swift-Stieber film, where the
+    coating's deflection is a small perturbation (Lambda = lam/(6|c|^(5/2)) = 0.018 at 100)."""
+    path_step_tol: float = 1e-7
+    """Newton step tolerance of the start, the pattern mesh and the continuation steps."""
+    path_newton_iter: int = 30
+    """Newton iterations of a fixed-parameter solve on the path (start, pattern mesh, remesh)."""
+    natural_newton_iter: int = 25
+    """Newton iterations of a continuation step's corrector before the step is halved."""
+    ds_first_beta: float = 0.5
+    """First step of the beta leg."""
+    ds_first_loglam: float = 1.0 / 32.0
+    """First step of the log-lam leg: at lam0 = 100 with the pattern on (lam = 0.5 or 5,
+    alpha = 0.1, beta = 1) steps of 1/2 ... 1/16 failed (25 Newton iterations each, ~30 s in
+    all, the trough's zone opening near lam = 95) and 1/32 took 7 iterations."""
+    max_step: float = 0.5
+    """Largest continuation step (in beta and in log lam)."""
+    min_step: float = 1e-6
+    """A continuation leg whose step falls below this has stalled."""
+    path_spacing_floor: float = 1.0 / 8.0
+    """The path's meshes keep their spacing >= this fraction of the pattern floor
+    2 alpha/n_pattern (patterned scenes). A reformation front moves by about one node per
+    Newton iteration; with the indicator's spacing at the front (~3e-5 at lam = 3.8,
+    alpha = 0.1, beta = 1) a log-lam step of 1/64 moved it ~15 nodes and took 25
+    iterations."""
+    iteration_budget: int = 10000
+    """Newton iterations of one solve (start, legs, ladder, refinement) before it raises:
+    a bound on the time a scene that does not converge takes."""
+
+    # -- smoothing ladder ----------------------------------------------------------------
+    eps_path: float = 1e-3
+    """Smoothing of the Fischer-Burmeister rows along a patterned path at lam >= lam_rigid
+    (zones are born, merge and move there); the target is then solved at eps/3, /9, ...
+    and finally exactly (eps = 0)."""
+    eps_floor: float = 1e-8
+    """The ladder's last smoothed level before eps = 0."""
+    eps_factor: float = 3.0
+    """eps falls by this factor per level: at lam = 5, alpha = 0.1, beta = 1 (7685 nodes) a
+    factor 3 took 139 Newton iterations from 1e-3 to 0 where a factor 10 stalled at 1e-5."""
+    eps_restart: float = 1e-3
+    """The ladder's start when an exact solve from a carried state fails."""
+    ladder_step_tol: float = 1e-6
+    """Step tolerance of a smoothed level (only the next level's start: at lam = 0.005,
+    beta = 0 a level's steps stay at ~1e-6 with the residual at 7e-15)."""
+    ladder_newton_iter: int = 60
+    """Newton iterations of one ladder level."""
+    exact_newton_iter: int = 40
+    """Newton iterations of an exact solve from a carried state before the ladder."""
+    unsmooth_step_tol: float = 1e-9
+    """Step tolerance of the path's smoothing removal at eps = 0 (the refinement then
+    re-solves to min(newton_step_tol, 1e-3 tol))."""
+
+    # -- active set and fronts -----------------------------------------------------------
+    outer_max: int = 8
+    """Active-set updates of the reformation rows' weights per exact solve."""
+    front_ratio: float = 1.5
+    """A reformation front is moved (and, at the end, refused) when the pressure at the
+    first full node after a cavity exceeds this times what the film can build over the
+    interval before it, (p_{i+1} - p_cav) > front_ratio d_i F_{i+1}: p is continuous at a
+    reformation, so a front inside the interval has ratio <~ 1."""
+    front_moves_max: int = 8
+    """Front moves per exact solve."""
+    front_p_rounding: float = 1e-12
+    """Relative p - p_cav below which the target's front moves (from the refinement on),
+    the final guard and the reformation-interval integrals take a cavitated node as at
+    p_cav: at (0.05, 0.1, 4) p = p_cav + 1.5e-24 hid a front with ratio 1015 (mu 8e-6 off).
+    The path's moves keep p - p_cav <= 0: with this tolerance there too (0.05, 0.1, 1)
+    stalled in the beta leg at 0.7559."""
+    front_switch_p: float = 1e-3
+    """A stalled beta step whose state has a full node right after a reformation with
+    p - p_cav below this fraction of max |p - p_cav| tries that node cavitated: at
+    (0.0120, 0.689, 4.895, 6.079) the stall at beta = 3.36199 had that node at 5e-8."""
+    front_switch_step: float = 1e-4
+    """The beta step taken with the switched node (and the natural steps' restart): from
+    it steps of 1e-6 .. 1e-3 converged in 4-5 iterations where the plain guess did not in 25."""
+    mass_defect_limit: float = 1e-3
+    """Largest cavity flux defect max |theta h/h* - 1| a returned solution may carry: a
+    guard against the plain rows' interior-zone defect (0.54 at (5, 0.1, 1)), which the
+    reformation rows remove (1.4e-12 in that zone); not an accuracy claim."""
+
+    # -- the target's refinement ---------------------------------------------------------
+    floor_steps: int = 3
+    """Before the refinement the path's spacing floor is lowered in this many exact
+    re-solves, the last without a floor: the floor can be far coarser than the inlet
+    meniscus (~h*^3/lam; at (0.01, 0.5, 2): 1.0e-2 against 2.7e-4), and the state carried
+    straight to the refinement's mesh did not converge."""
+    floor_factor: float = 4.0
+    """The floor falls by this factor per step."""
+    richardson_divisor: float = 1.0
+    """2^q - 1 of the Richardson estimate |Q_n - Q_n/2|/(2^q - 1), q = 1: intervals that
+    hold a rupture or reformation point lose order (benchmarks/cavitation_order.py: observed
+    orders 0.73-1.81 on the tol-1e-6 mesh of (1000, 0.1, 0) split 1, 2, 4, 8 times)."""
+
+    # -- pseudo-arclength in beta (off) ---------------------------------------------------
+    arclength_beta: bool = False
+    """At a stall of the exact beta leg, continue by pseudo-arclength in beta instead of
+    raising. Off: at (1e-3, 0.1, 1) the branch beyond the stall is vertical in beta (t_b ~
+    1e-6, beta constant to 1e-9 over 230 steps) and no step converged there, with or without
+    remeshing (benchmarks/cavitation_mass.py --arclength)."""
+    arc_max_steps: int = 2000
+    """Arclength steps per stall (each a corrector of <= 20 Newton iterations)."""
+    arc_remesh_every: int = 5
+    """Accepted arclength steps between remeshes (0: none)."""
+
+    # -- semismooth Newton ---------------------------------------------------------------
+    line_search_decrease: float = 1e-4
+    """Sufficient decrease of the semismooth line search: weaker than the smooth model's (a
+    generalised Jacobian is only locally a descent direction near the switching points)."""
+    line_search_min: float = 1e-8
+    """Smallest backtracking factor (deeper cuts than the smooth model's)."""
+    line_search_floor: float = 1e-13
+    """A trial residual below this is accepted whatever the decrease (rounding level)."""
+    residual_floor: float = 1e-14
+    """A residual max-norm (relative to max(1, P_s)) at which Newton stops whatever its
+    step: lam = 0.05, alpha = 0.1, beta = 4 had residual 9.9e-16 and steps of 1e-8 for 40
+    iterations of the refined mesh's exact solve."""
+    corner_radius: float = 1e-6
+    """A midpoint's Fischer-Burmeister arguments (a, b) are at the corner when |(a, b)| is
+    below this and the Newton step moves them further (the corner rule)."""
+
+    def __post_init__(self):
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if f.type == "bool":
+                if not isinstance(v, bool):
+                    raise ValueError(f"settings.cavitation.{f.name} must be a bool, got {v!r}")
+            elif f.type == "int":
+                ok = isinstance(v, int) and not isinstance(v, bool) and v >= 0
+                if not ok:
+                    raise ValueError(
+                        f"settings.cavitation.{f.name} must be an integer >= 0, got {v!r}"
+                    )
+            elif (
+                not (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v))
+                or v < 0
+            ):
+                raise ValueError(
+                    f"settings.cavitation.{f.name} must be a finite number >= 0, got {v!r}"
+                )
 
 
 @dataclass(frozen=True)
@@ -143,6 +293,10 @@ class SolverSettings:
     bvp_max_nodes: int = 300_000
     """solve_bvp's node limit (it cannot reach tol 1e-8 at alpha = 0.02 below this)."""
 
+    # -- the cavitation model ------------------------------------------------------------
+    cavitation: CavitationSettings = field(default_factory=CavitationSettings)
+    """The cavitation model's own budgets and tolerances."""
+
     def __post_init__(self):
         for name in (
             "x_hat",
@@ -178,6 +332,10 @@ class SolverSettings:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"settings.{name} must be an integer >= 1, got {v!r}")
+        if not isinstance(self.cavitation, CavitationSettings):
+            raise TypeError(
+                f"settings.cavitation must be a CavitationSettings, got {self.cavitation!r}"
+            )
 
 
 DEFAULT_SETTINGS = SolverSettings()

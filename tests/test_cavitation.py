@@ -6,6 +6,8 @@ Reference values come from ``asymptotics.swift_stieber`` (mpmath, tested there a
 quadrature and shooting), from the dry contact (c = 1, p = 1 - x^2) and from conservation.
 """
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -14,6 +16,11 @@ from softlube.asymptotics import swift_stieber as ss
 from softlube.numerics.discretisation import cavitation_rows as cd
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.models import cavitation
+
+
+def _cav(**fields):
+    """The default settings with these cavitation fields changed."""
+    return replace(n.DEFAULT_SETTINGS, cavitation=replace(n.DEFAULT_SETTINGS.cavitation, **fields))
 
 
 @pytest.mark.parametrize(
@@ -29,11 +36,11 @@ def test_jacobian_matches_finite_differences(p_cav, eps, mixed):
     m = make_mesh(x, P)
     theta = 1 - 0.3 * rng.random(x.size)
     if mixed:
-        # the cavity rows' blend: full nodes (theta >= 1 - THETA_DEAD, s = 0), nodes on
-        # the indicator's ramp (1 - THETA_RAMP < theta < 1) and cavitated nodes (s = 1),
-        # in every order, each away from the ramp's kinks by more than the FD step
-        r, r0 = cavitation.THETA_RAMP, cavitation.THETA_DEAD
-        theta = rng.choice([1.0, 1.0 - r0 - 0.5 * r, 1.0 - r0 - 2 * r], x.size)
+        # the cavity rows' blend: full nodes (theta = 1, s = 0), nodes on the indicator's
+        # ramp (1 - THETA_RAMP < theta < 1) and cavitated nodes (s = 1), in every order,
+        # each away from the ramp's kinks by more than the FD step
+        r = cavitation.THETA_RAMP
+        theta = rng.choice([1.0, 1.0 - 0.5 * r, 1.0 - 2 * r], x.size)
         theta += 0.1 * r * rng.random(x.size)
     z = cd.pack(
         0.5 * np.exp(-(x**2)) + 0.1 * rng.standard_normal(x.size),
@@ -136,7 +143,7 @@ def test_complementarity_and_constant_flux(large_lam):
     assert cav.any() and np.abs(h[cav] * th[cav] / s.h_star - 1).max() < 1e-10
 
 
-def test_mass_defects_and_the_guard(large_lam, monkeypatch):
+def test_mass_defects_and_the_guard(large_lam):
     from softlube.numerics.solvers import cavitation as cs
 
     # closed form: theta = h*/h in the zone gives no defect; theta 10% low gives 0.1
@@ -150,12 +157,17 @@ def test_mass_defects_and_the_guard(large_lam, monkeypatch):
     # 3.6e-8 over the whole zone, worst in the far field; 5.7e-12 on the contact, above)
     s = large_lam
     d = cs.mass_defects(s.x, s.h, s.theta, s.h_star, s.cavitated_zones)
-    assert len(d) == 1 and d[0] < 1e-6 < cs.MASS_DEFECT_LIMIT
+    assert len(d) == 1 and d[0] < 1e-6 < n.DEFAULT_SETTINGS.cavitation.mass_defect_limit
     # a limit below that defect: the answer is refused with the diagnostics, not returned
-    monkeypatch.setattr(cs, "MASS_DEFECT_LIMIT", 0.0)
     with pytest.raises(n.ConvergenceError, match="does not conserve mass") as exc:
-        n.solve(n.Params(1000.0, 0.1, 0.0), tol=1e-6, model="cavitation")
+        n.solve(
+            n.Params(1000.0, 0.1, 0.0),
+            tol=1e-6,
+            model="cavitation",
+            settings=_cav(mass_defect_limit=0.0),
+        )
     assert exc.value.stage == "cavitation mass conservation" and 0 < exc.value.residual < 1e-6
+    assert exc.value.status is n.Status.MASS_DEFECT
 
 
 def test_small_lam_tends_to_the_dry_contact():
@@ -251,15 +263,18 @@ def test_a_carried_state_keeps_each_nodes_regime():
     assert np.any((thl < 1.0) & (thl > 0.7) & (pl > 1e-3))
 
 
-def test_the_iteration_budget_ends_a_solve_with_diagnostics(monkeypatch):
+def test_the_iteration_budget_ends_a_solve_with_diagnostics():
     # a solve that does not converge must end: past the budget the next Newton solve raises
     # (here after the rigid start's first solve, which takes more than 3 iterations)
-    from softlube.numerics.solvers import cavitation as cs
-
-    monkeypatch.setattr(cs, "ITERATION_BUDGET", 3)
     with pytest.raises(n.ConvergenceError, match="budget of 3 Newton iterations") as exc:
-        n.solve(n.Params(100.0, 0.1, 0.0), tol=1e-6, model="cavitation")
+        n.solve(
+            n.Params(100.0, 0.1, 0.0),
+            tol=1e-6,
+            model="cavitation",
+            settings=_cav(iteration_budget=3),
+        )
     assert exc.value.stage == "cavitation rigid start" and exc.value.iterations > 3
+    assert exc.value.status is n.Status.ITERATION_BUDGET
 
 
 @pytest.mark.slow
@@ -311,7 +326,7 @@ def test_front_ratio_and_front_move_closed_form():
         ends, R, _ = cs.front_ratios(mesh, z, P, 0.0)
         assert list(ends) == [6] and R[0] == pytest.approx(p7 / (0.2 * F7), rel=1e-12)
         moved = cs.moved_fronts(mesh, z, P, 0.0)
-        if not moves:  # R = 0.66 <= FRONT_RATIO
+        if not moves:  # R = 0.66 <= front_ratio
             assert moved is None
             continue
         x_f = 0.4 - p7 / F7  # -0.299: nodes 4, 5, 6 (x = -0.2, 0, 0.2) join the film
@@ -322,11 +337,12 @@ def test_front_ratio_and_front_move_closed_form():
         assert cs.front_ratios(mesh, moved, P, 0.0)[0].size == 0
     # a cavitated node's p is p_cav only to rounding: p_6 = +1e-24 (as a solve left it at
     # (0.05, 0.1, 4), where that front had R = 1015) is a reformation front for the final
-    # guard and the integrals (FRONT_P_ROUNDING), not for the path's moves
+    # guard and the integrals (front_p_rounding), not for the path's moves
     z, p = state(0.2)
     p[6] = 1e-24
     z = cd.pack(p, theta, np.full(11, H), np.ones(10), c)
-    assert list(cs.front_ratios(mesh, z, P, 0.0, cs.FRONT_P_ROUNDING)[0]) == [6]
+    rounding = n.DEFAULT_SETTINGS.cavitation.front_p_rounding
+    assert list(cs.front_ratios(mesh, z, P, 0.0, rounding)[0]) == [6]
     assert cs.front_ratios(mesh, z, P, 0.0)[0].size == 0
 
 
@@ -377,7 +393,9 @@ def test_reformation_interval_integrals_are_split_at_the_front():
         two(lambda t: 0.0, lambda t: -2 * t * pf(t)),
         two(lambda t: 0.0, pf),
     ]
-    (e, parts), *rest = cs._reformation_intervals(mesh, z, P, 0.0)
+    (e, parts), *rest = cs._reformation_intervals(
+        mesh, z, P, 0.0, n.DEFAULT_SETTINGS.cavitation.front_p_rounding
+    )
     assert e == 6 and not rest
     assert np.array(parts) == pytest.approx(ref, rel=1e-7)
 
@@ -417,7 +435,10 @@ def test_reformation_fronts_sit_where_p_is_continuous(P, ref):
     assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6
     mesh = make_mesh(s.x, s.params)
     z = cd.pack(s.p, s.theta, np.full(s.x.size, s.h_star), np.ones(s.x.size - 1), s.c)
-    assert np.all(cs.front_ratios(mesh, z, s.params, 0.0, cs.FRONT_P_ROUNDING)[1] <= cs.FRONT_RATIO)
+    cav = n.DEFAULT_SETTINGS.cavitation
+    assert np.all(
+        cs.front_ratios(mesh, z, s.params, 0.0, cav.front_p_rounding)[1] <= cav.front_ratio
+    )
 
 
 @pytest.mark.slow
@@ -448,14 +469,16 @@ def test_a_front_that_is_not_moved_is_refused(monkeypatch):
     monkeypatch.setattr(cs, "moved_fronts", lambda *a: None)
     with pytest.raises(n.ConvergenceError, match="times what the film builds") as exc:
         n.solve(FRONT_SCENE, tol=1e-6, model="cavitation")
-    assert exc.value.stage == "cavitation reformation" and exc.value.residual > cs.FRONT_RATIO
+    assert exc.value.stage == "cavitation reformation"
+    assert exc.value.residual > n.DEFAULT_SETTINGS.cavitation.front_ratio
+    assert exc.value.status is n.Status.REFORMATION_JUMP
 
 
-def test_corner_rows_are_solved_on_their_branch(monkeypatch):
+def test_corner_rows_are_solved_on_their_branch():
     # cavitation_newton.corner_branches: an exact midpoint row phi(a, b) = 0 whose Newton
     # step moves (a, b) by more than its distance r from the kink a = b = 0 (r below
-    # CORNER_RADIUS) is re-solved on one branch, a = 0 (p_m = p_cav) if the step's point has
-    # a + da < b + db, else b = 0 (m = 1). With CORNER_RADIUS = inf on a generic state
+    # settings.cavitation.corner_radius) is re-solved on one branch, a = 0 (p_m = p_cav) if
+    # the step's point has a + da < b + db, else b = 0 (m = 1). With the radius inf on a generic state
     # (pairs away from (0, 0), so at the solver's 1e-6 no row is at a corner) many rows
     # qualify; checked against central differences of p_m along the step, not the code's
     # partials: which rows and branches, each branch equation to first order, and the
@@ -491,10 +514,9 @@ def test_corner_rows_are_solved_on_their_branch(monkeypatch):
     hit = np.flatnonzero(np.hypot(da, db) > np.hypot(a, b))
     cav = a[hit] + da[hit] < b[hit] + db[hit]
     assert cav.any() and (~cav).any()
-    monkeypatch.setattr(cn, "CORNER_RADIUS", np.inf)
-    rows = cn.corner_branches(m, prob, z, dz0)[0]
+    rows = cn.corner_branches(m, prob, z, dz0, np.inf)[0]
     assert np.array_equal(rows, 3 + 4 * hit)
-    dz = system.solve(lin, -r)
+    dz = cn.CavSystem(m, prob, corners=True, corner_radius=np.inf).solve(lin, -r)
     da = along(dz)[0]
     # central differences at e = 1e-7: truncation ~5e-9 on the largest step (5.5e-7 at
     # e = 1e-6), rounding ~1e-9
@@ -517,22 +539,21 @@ CORNER_REF = (-546.388417743, 669.751462604, 78.2048667639)
 
 
 @pytest.mark.slow
-def test_a_rupture_midpoint_at_the_corner_converges(monkeypatch):
-    # without the corner rule (CORNER_RADIUS = 0) the Richardson coarse mesh's exact solve
+def test_a_rupture_midpoint_at_the_corner_converges():
+    # without the corner rule (corner_radius = 0) the Richardson coarse mesh's exact solve
     # creeps along the kink of the exit rupture interval's midpoint row and raises (20 s);
     # with it the scene converges (6 s) to 1.2e-8, 1.1e-8, 9.4e-9 of the reference in c, h*,
-    # mu (estimate 4.6e-8). Both without the path floor's removal (FLOOR_STEPS = 0), which
+    # mu (estimate 4.6e-8). Both without the path floor's removal (floor_steps = 0), which
     # came later and gives this scene another start for the refinement, from which it
     # converges without the rule too
-    from softlube.numerics.solvers import cavitation as cs
-    from softlube.numerics.solvers import semismooth as cn
-
-    monkeypatch.setattr(cs, "FLOOR_STEPS", 0)
-    with monkeypatch.context() as mp:
-        mp.setattr(cn, "CORNER_RADIUS", 0.0)
-        with pytest.raises(n.ConvergenceError, match="no convergence in 60 Newton"):
-            n.solve(CORNER_SCENE, tol=1e-6, model="cavitation")
-    s = n.solve(CORNER_SCENE, tol=1e-6, model="cavitation")
+    with pytest.raises(n.ConvergenceError, match="no convergence in 60 Newton"):
+        n.solve(
+            CORNER_SCENE,
+            tol=1e-6,
+            model="cavitation",
+            settings=_cav(floor_steps=0, corner_radius=0.0),
+        )
+    s = n.solve(CORNER_SCENE, tol=1e-6, model="cavitation", settings=_cav(floor_steps=0))
     c, h, mu = CORNER_REF
     assert abs(s.c - c) / max(abs(c), h) < 1e-6
     assert abs(s.h_star - h) / h < 1e-6 and abs(s.mu - mu) / mu < 1e-6

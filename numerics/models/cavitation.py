@@ -94,20 +94,18 @@ def fischer_burmeister(a, b, eps=0.0):
     return a + b - r, da, db
 
 
-#: the cavity indicator's dead zone and ramp: s = 0 for theta >= 1 - THETA_DEAD, rising
-#: linearly to 1 at theta = 1 - THETA_DEAD - THETA_RAMP
-THETA_DEAD = 0.0
+#: the cavity indicator's ramp: s rises linearly from 0 at theta = 1 to 1 at
+#: theta = 1 - THETA_RAMP (a constant of the discrete rows, not a tuning knob)
 THETA_RAMP = 1e-2
 
 
 def cavity_indicator(theta):
-    """s = clip((1 - THETA_DEAD - theta)/THETA_RAMP, 0, 1) and ds/dtheta.
+    """s = clip((1 - theta)/THETA_RAMP, 0, 1) and ds/dtheta.
 
-    0 in a full film (theta = 1) and on nodes within THETA_DEAD of it (so a Newton iterate
-    that dips a full node's theta below 1 switches nothing), 1 in a cavity whose liquid
-    fraction is below 1 - THETA_DEAD - THETA_RAMP; piecewise linear, so semismooth. The
-    discrete rows use it to pick the cavity row on intervals with a cavitated left node."""
-    u = (1.0 - THETA_DEAD - theta) / THETA_RAMP
+    0 in a full film (theta = 1), 1 in a cavity whose liquid fraction is below
+    1 - THETA_RAMP; piecewise linear, so semismooth. The discrete rows use it to pick the
+    cavity row on intervals with a cavitated left node."""
+    u = (1.0 - theta) / THETA_RAMP
     s = np.clip(u, 0.0, 1.0)
     s_t = np.where((u > 0.0) & (u < 1.0), -1.0 / THETA_RAMP, 0.0)
     return s, s_t

@@ -16,12 +16,13 @@ Solves the Elrod-Adams problem of :mod:`softlube.numerics.models.cavitation` wit
    The forces split each reformation interval's integrals at its front
    (:func:`_reformation_intervals`).
    The estimate divides by 2^1 - 1 = 1, not 15: intervals that hold a rupture or
-   reformation point lose order (measured: see RICHARDSON_DIVISOR).
+   reformation point lose order (``settings.cavitation.richardson_divisor``).
 
 A stall of the exact beta leg where the first full node after a reformation reaches
 p = p_cav tries one step with that node cavitated (:func:`_front_switch_step`, the zone
 taking the node); otherwise the stall raises ConvergenceError with its diagnosis (the branch's tangent at
-the last converged state and :func:`flank_ratio`); ``ARCLENGTH_BETA`` would continue there
+the last converged state and :func:`flank_ratio`); ``settings.cavitation.arclength_beta``
+would continue there
 by pseudo-arclength in beta (:mod:`softlube.numerics.solvers.cavitation_arclength`; off: at lam = 1e-3 the
 branch beyond is vertical in beta and it did not pass, numerics/NOTES.md).
 """
@@ -43,14 +44,13 @@ from ..models.cavitation import cavity_indicator, check_p_cav, right_tails
 from ..models.far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
 from ..models.full_sommerfeld import surface, surface_slope
 from ..params import Params
-from ..settings import DEFAULT_SETTINGS, SolverSettings
+from ..settings import DEFAULT_SETTINGS, CavitationSettings, SolverSettings
 from ..solution import Solution
 from .cavitation_arclength import ArcPoint, arclength_beta, resolve_at_c, tangent
 from .semismooth import CavProblem, adapted_nodes, interpolate, newton
+from .strategy import _kappa
 
 __all__ = [
-    "FRONT_RATIO",
-    "MASS_DEFECT_LIMIT",
     "CavitationSolution",
     "flank_ratio",
     "front_ratios",
@@ -61,29 +61,6 @@ __all__ = [
 
 log = logging.getLogger(__name__)
 
-LAM_RIGID = 100.0
-#: smoothing of the Fischer-Burmeister rows along the start and the continuation path
-#: (zones are born, merge and move there); the target is then solved at eps = EPS_PATH/10,
-#: /100, ... and finally exactly (eps = 0)
-EPS_PATH = 1e-3
-EPS_FLOOR = 1e-8  # the ladder's last smoothed level before eps = 0
-EPS_RESTART = EPS_PATH  # the ladder start when an exact solve from a carried state fails
-#: the reformation rows (cavitation_discretisation) are on at the target at ladder levels
-#: eps <= EPS_CAVITY_ROWS: 0, the exact level only
-EPS_CAVITY_ROWS = 0.0
-OUTER_MAX = 8  # active-set updates of the reformation rows' weights per solve
-#: the continuation path's meshes keep their spacing >= this fraction of the pattern floor
-#: 2 alpha/n_pattern (patterned scenes; the target's refinement has none). A reformation
-#: front (theta jumps there, so the smoothed rows do not smooth it) moves by about one node
-#: per Newton iteration; with the indicator's spacing at the front (~3e-5 at lam = 3.8,
-#: alpha = 0.1, beta = 1) a log-lam step of 1/64 moved it ~15 nodes and took 25 iterations
-PATH_SPACING_FLOOR = 1.0 / 8.0
-
-
-#: Newton iterations of one solve_cavitation call (start, legs, ladder, refinement) before
-#: it raises ConvergenceError: a bound on the time a scene that does not converge takes
-ITERATION_BUDGET = 10000
-
 
 class _BudgetSpent(ConvergenceError):
     """The iteration budget is spent: not a failed step that a smaller step may cure."""
@@ -93,15 +70,6 @@ def reformation_weights(z, k_w: float = 1.0) -> np.ndarray:
     """w_i = k_w s_i (1 - s_{i+1}) of the reformation rows at the state z."""
     s = cavity_indicator(unpack(z)[1])[0]
     return k_w * s[:-1] * (1.0 - s[1:])
-
-
-#: 2^q - 1 with q = 1. Measured on fixed meshes (benchmarks/cavitation_order.py: the tol-1e-6
-#: mesh of lam = 1000, alpha = 0.1, beta = 0 with every interval split in 1, 2, 4, 8):
-#: observed orders 1.52/1.76 (c), 1.69/1.81 (h*), 0.73/1.61 (mu), and between splits 4
-#: and 8 the differences of c and mu change sign: the interval holding the rupture point
-#: gives an error that is not a clean power of the spacing. q = 1 is the lowest order seen
-#: (rounded up from 0.73 only because that pair's differences are at 1.8e-9 relative).
-RICHARDSON_DIVISOR = 1.0
 
 
 @dataclass(frozen=True)
@@ -127,7 +95,7 @@ class CavitationSolution(Solution):
         return d
 
 
-def _rigid_start(lam: float, x_hat: float):
+def _rigid_start(lam: float, settings: SolverSettings):
     """Rigid Swift-Stieber profile at lam on a sinh-graded mesh: (x, p, theta, h*, c)."""
     from scipy.optimize import brentq
 
@@ -141,9 +109,10 @@ def _rigid_start(lam: float, x_hat: float):
     ge = brentq(exit_eq, 0.3, 0.6, xtol=1e-15)
     Hs = 1.0 / math.cos(ge) ** 2
     C = lam * 1.5 / Hs / 8.0
-    X = x_hat * math.sqrt(C)
-    s = np.linspace(-1.0, 1.0, 801)
-    x = X * np.sinh(5.0 * s) / math.sinh(5.0)
+    X = settings.x_hat * math.sqrt(C)
+    s = np.linspace(-1.0, 1.0, settings.rigid_nodes)
+    g = settings.rigid_grading
+    x = X * np.sinh(g * s) / math.sinh(g)
     g = np.arctan(x / math.sqrt(C))
     t = g + math.pi / 2
     P0 = 6 * (t / 2 + np.sin(2 * g) / 4 - Hs * (3 * t / 8 + np.sin(2 * g) / 4 + np.sin(4 * g) / 32))
@@ -161,21 +130,6 @@ def _P_scale(z):
     return max(float(np.abs(unpack(z)[0]).max()), 1e-12)
 
 
-#: A reformation front is moved (:func:`moved_fronts`) when the pressure at the first full
-#: node after a cavity exceeds FRONT_RATIO times what the film can build over the interval
-#: before it, (p_{i+1} - p_cav) > FRONT_RATIO d_i F_{i+1}; at most FRONT_MOVES_MAX moves per
-#: solve
-FRONT_RATIO = 1.5
-FRONT_MOVES_MAX = 8
-
-
-#: relative p - p_cav below which the target's front moves (from the refinement on), the
-#: final guard and the reformation-interval integrals take a cavitated node as at p_cav
-#: (the path's moves keep p - p_cav <= 0: with this tolerance there too (0.05, 0.1, 1)
-#: stalled in the beta leg at 0.7559)
-FRONT_P_ROUNDING = 1e-12
-
-
 def front_ratios(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     """Per reformation interval i (node i cavitated, node i + 1 full): its index and
     R = (p_{i+1} - p_cav)/(d_i F_{i+1}), F = lam (h - h*)/h^3 the film's slope at node i + 1.
@@ -189,8 +143,9 @@ def front_ratios(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     downstream of the zone reference's, c 3.9e-6 off; R = 2-5 at (5, 0.1, 1), (5, 0.1, 4)).
 
     ``p_rounding``: a cavitated node counts as at p_cav where p - p_cav <= p_rounding
-    max |p - p_cav| (0: p - p_cav <= 0 exactly, the path's moves; FRONT_P_ROUNDING for the
-    target's moves, the final guard and the reformation-interval integrals)."""
+    max |p - p_cav| (0: p - p_cav <= 0 exactly, the path's moves;
+    ``settings.cavitation.front_p_rounding`` for the target's moves, the final guard and
+    the reformation-interval integrals)."""
     p, th, H, _, c = unpack(z)
     cav = th < 1.0 - 1e-9
     # a cavitated node's p equals p_cav to rounding, on either side of it: at (0.05, 0.1, 4)
@@ -207,14 +162,21 @@ def front_ratios(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
     return ends, R, F
 
 
-def moved_fronts(m, z, params: Params, p_cav: float, p_rounding: float = 0.0):
+def moved_fronts(
+    m,
+    z,
+    params: Params,
+    p_cav: float,
+    p_rounding: float = 0.0,
+    ratio: float = CavitationSettings.front_ratio,
+):
     """z with every reformation front whose ratio R (:func:`front_ratios`) exceeds
-    FRONT_RATIO moved upstream to its estimate x_f = x_{i+1} - (p_{i+1} - p_cav)/F_{i+1}:
+    ``ratio`` moved upstream to its estimate x_f = x_{i+1} - (p_{i+1} - p_cav)/F_{i+1}:
     the nodes in (x_f, x_{i+1}) and the midpoints of the intervals between them become full
     film, theta = 1, p = p_cav + F_{i+1} (x - x_f) (the next Newton solve corrects p).
     None when no front needs moving."""
     ends, R, F = front_ratios(m, z, params, p_cav, p_rounding)
-    move = np.flatnonzero(np.isfinite(R) & (R > FRONT_RATIO))
+    move = np.flatnonzero(np.isfinite(R) & (R > ratio))
     if move.size == 0:
         return None
     p, th, H, mm, c = (a.copy() if isinstance(a, np.ndarray) else a for a in unpack(z))
@@ -236,22 +198,24 @@ class _Path:
     def __init__(self, p_cav: float, kappa: float, settings: SolverSettings):
         self.p_cav, self.kappa, self.iterations = p_cav, kappa, 0
         self.settings, self.x_hat = settings, settings.x_hat
-        self.eps = EPS_PATH
+        self.cav = settings.cavitation
+        self.eps = self.cav.eps_path
         #: weight of the cavity rows (cavitation_discretisation): 1 at the target only;
         #: along the path the plain midpoint rows follow zones that are born and move
         self.cavity_weight = 0.0
         #: the Fischer-Burmeister corner rule (cavitation_newton.corner_branches): on for
         #: the target's refinement only
         self.corners = False
-        #: front_ratios' p_rounding in the front moves: 0 along the path, FRONT_P_ROUNDING
+        #: front_ratios' p_rounding in the front moves: 0 along the path, front_p_rounding
         #: from the target's refinement on (as the final guard)
         self.p_rounding = 0.0
 
     def check_budget(self, nodes: int, params: Params, stage: str):
-        """Raise _BudgetSpent once ITERATION_BUDGET Newton iterations are spent."""
-        if self.iterations >= ITERATION_BUDGET:
+        """Raise _BudgetSpent once the budget of Newton iterations is spent."""
+        budget = self.cav.iteration_budget
+        if self.iterations >= budget:
             raise _BudgetSpent(
-                f"the cavitating solve's budget of {ITERATION_BUDGET} Newton iterations is "
+                f"the cavitating solve's budget of {budget} Newton iterations is "
                 f"spent ({nodes} nodes)",
                 iterations=self.iterations,
                 params=params.to_dict(),
@@ -259,11 +223,13 @@ class _Path:
                 status=Status.ITERATION_BUDGET,
             )
 
-    def solve(self, m, z, params, stage, step_tol=1e-9, max_iter=30):
+    def solve(self, m, z, params, stage, step_tol, max_iter=None):
         self.check_budget(m.x.size, params, stage)
         c = unpack(z)[4]
         x_s = 2.0 * math.sqrt(max(1.0, abs(c) + 0.5 * abs(params.beta))) + 2.0 * params.alpha
-        k_w = self.cavity_weight if self.eps <= EPS_CAVITY_ROWS else 0.0
+        max_iter = self.cav.path_newton_iter if max_iter is None else max_iter
+        # the reformation rows at the exact level only (eps = 0)
+        k_w = self.cavity_weight if self.eps == 0.0 else 0.0
         if k_w == 0.0:
             return m, self._plain(m, z, params, stage, step_tol, max_iter, x_s)
         # the reformation rows' weights w held fixed within a Newton solve (the indicator's
@@ -290,7 +256,14 @@ class _Path:
         """One Newton solve with the plain midpoint rows (no reformation rows)."""
         prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
         z, it = newton(
-            m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage, corners=self.corners
+            m,
+            z,
+            prob,
+            step_tol=step_tol,
+            max_iter=max_iter,
+            stage=stage,
+            corners=self.corners,
+            settings=self.settings,
         )
         self.iterations += it
         return z
@@ -298,26 +271,34 @@ class _Path:
     def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
         w = reformation_weights(z, k_w)
         moves = 0
-        for _ in range(OUTER_MAX + FRONT_MOVES_MAX):
+        cav = self.cav
+        for _ in range(cav.outer_max + cav.front_moves_max):
             prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, w)
             z, it = newton(
-                m, z, prob, step_tol=step_tol, max_iter=max_iter, stage=stage, corners=self.corners
+                m,
+                z,
+                prob,
+                step_tol=step_tol,
+                max_iter=max_iter,
+                stage=stage,
+                corners=self.corners,
+                settings=self.settings,
             )
             self.iterations += it
             w_next = reformation_weights(z, k_w)
             if np.abs(w_next - w).max() <= 1e-12:
-                moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding)
+                moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding, cav.front_ratio)
                 if moved is None:
                     return m, z
                 moves += 1
-                if moves > FRONT_MOVES_MAX:
+                if moves > cav.front_moves_max:
                     break
                 z = moved
                 w_next = reformation_weights(z, k_w)
             w = w_next
         raise ConvergenceError(
-            f"the reformation rows' weights and fronts did not settle in {OUTER_MAX} outer "
-            f"iterations and {FRONT_MOVES_MAX} front moves",
+            f"the reformation rows' weights and fronts did not settle in {cav.outer_max} "
+            f"outer iterations and {cav.front_moves_max} front moves",
             iterations=self.iterations,
             params=params.to_dict(),
             stage=stage,
@@ -326,9 +307,9 @@ class _Path:
 
     def path_nodes(self, m, z, params, kappa=None) -> np.ndarray:
         """The continuation path's mesh rule: nodes adapted to z for kappa (default the
-        path's), on the half-width of z's c, spacing >= PATH_SPACING_FLOOR of the pattern's."""
+        path's), on the half-width of z's c, spacing >= path_spacing_floor of the pattern's."""
         X = _half_width(unpack(z)[4], params.beta, self.x_hat)
-        floor = PATH_SPACING_FLOOR * pattern_spacing(params, self.settings.n_pattern)
+        floor = self.cav.path_spacing_floor * pattern_spacing(params, self.settings.n_pattern)
         return adapted_nodes(
             m,
             z,
@@ -339,29 +320,9 @@ class _Path:
             d_min=floor if math.isfinite(floor) else 0.0,
         )
 
-    def remesh(self, m, z, params, stage, kappa=None, step_tol=1e-9):
+    def remesh(self, m, z, params, stage, step_tol, kappa=None):
         m2, z2 = interpolate(m, z, params, self.path_nodes(m, z, params, kappa))
         return self.solve(m2, z2, params, stage, step_tol=step_tol)
-
-
-#: patterned scenes below lam0: continue down in lam on the smooth cylinder (exact rows,
-#: beta = 0) and switch the pattern on in beta at the target lam (True), or switch it on at
-#: lam0 and continue down in lam with the pattern (False; with the smoothed rows on that lam
-#: leg, below lam ~ 4 at alpha = 0.1, beta = 1 it did not finish in 600 s: its interior
-#: zone's reformation front walked about one node per 1-3 Newton iterations). The two
-#: routes can reach different steady states at small lam (numerics/NOTES.md: at
-#: (0.5, 0.1, 1) True gives the zone-shooting reference's one-zone state)
-PATTERN_AT_TARGET = True
-#: with PATTERN_AT_TARGET, the pattern is switched on at max(lam, PATTERN_LAM_MIN) and the
-#: lam leg below it runs with the pattern on and the exact rows. Off (0): at (0.05, 0.02, 1)
-#: that route reaches a two-zone state that is not a steady state (numerics/NOTES.md)
-PATTERN_LAM_MIN = 0.0
-
-#: the first step of each continuation leg, in beta and in log lam. At lam0 = 100 with the
-#: pattern on (lam = 0.5 or 5, alpha = 0.1, beta = 1) log-lam steps of 1/2 ... 1/16 failed
-#: (25 Newton iterations each, ~30 s in all, the trough's zone opening near lam = 95) and 1/32
-#: took 7 iterations
-DS_FIRST = {"beta": 0.5, "loglam": 1.0 / 32.0}
 
 
 def _growth(iterations: int, after_failure: bool) -> float:
@@ -399,7 +360,9 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         return replace(cur, lam=math.exp(s)) if which == "loglam" else replace(cur, beta=s)
 
     s, s_end = s_of(cur), (math.log(target) if which == "loglam" else target)
-    ds = math.copysign(min(abs(s_end - s), DS_FIRST[which]), s_end - s)
+    cav = path.cav
+    first = cav.ds_first_loglam if which == "loglam" else cav.ds_first_beta
+    ds = math.copysign(min(abs(s_end - s), first), s_end - s)
     prev, failed, switched = None, False, False
     stage = f"cavitation continuation in {'lam' if which == 'loglam' else 'beta'}"
     while s != s_end:
@@ -415,10 +378,12 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             guess = _film_kept(m, mnew, z)
         try:
             it0 = path.iterations
-            _, z1 = path.solve(mnew, guess, pnew, stage, step_tol=1e-7, max_iter=25)
+            _, z1 = path.solve(
+                mnew, guess, pnew, stage, cav.path_step_tol, max_iter=cav.natural_newton_iter
+            )
             used = path.iterations - it0
             try:
-                m1, z1 = path.remesh(mnew, z1, pnew, stage, step_tol=1e-7)
+                m1, z1 = path.remesh(mnew, z1, pnew, stage, cav.path_step_tol)
             except _BudgetSpent:
                 raise
             except ConvergenceError as exc:
@@ -434,7 +399,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
             log.info("%s: %s %.6g -> %.6g failed (%s)", stage, which, s, s_new, exc.message)
             failed = True
             ds *= 0.5
-            if abs(ds) < 1e-6 and which == "beta" and path.eps == 0.0 and not switched:
+            if abs(ds) < cav.min_step and which == "beta" and path.eps == 0.0 and not switched:
                 # a reformation front that must cross a node: carry that node as cavitated
                 switched = True
                 step = _front_switch_step(path, m, z, cur, s_end)
@@ -442,10 +407,10 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                     m, z, cur = step
                     prev, failed = None, True
                     s = s_of(cur)
-                    ds = math.copysign(min(abs(s_end - s), FRONT_SWITCH_STEP), s_end - s)
+                    ds = math.copysign(min(abs(s_end - s), cav.front_switch_step), s_end - s)
                     continue
-            if abs(ds) < 1e-6:
-                if which == "beta" and ARCLENGTH_BETA and path.eps == 0.0:
+            if abs(ds) < cav.min_step:
+                if which == "beta" and cav.arclength_beta and path.eps == 0.0:
                     # a stall of the exact beta leg: pseudo-arclength past it (a near-vertical
                     # branch at lam = 1e-3, numerics/NOTES.md), then natural steps again
                     m, z, cur = _arclength_leg(path, m, z, cur, target)
@@ -456,7 +421,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
                         break
                     continue
                 raise ConvergenceError(
-                    f"{stage} stalled at {which} = {s:.6g} (step < 1e-6)"
+                    f"{stage} stalled at {which} = {s:.6g} (step < {cav.min_step:g})"
                     + (_beta_stall_diagnosis(path, m, z, cur) if which == "beta" else ""),
                     residual=exc.residual,
                     iterations=path.iterations,
@@ -479,7 +444,7 @@ def _continue(path: _Path, m, z, cur: Params, which: str, target: float):
         # ~1% in lam, > 700 s for the leg against ~65 s)
         prev = (interpolate(m, z, cur, m1.x)[1], s) if m1.x.size != m.x.size else (z, s)
         m, z, s, cur = m1, z1, s_new, pnew
-        ds = math.copysign(min(_growth(used, failed) * abs(ds), 0.5), s_end - s)
+        ds = math.copysign(min(_growth(used, failed) * abs(ds), cav.max_step), s_end - s)
         failed, switched = False, False
     return m, z, cur
 
@@ -532,19 +497,6 @@ def _beta_stall_diagnosis(path: _Path, m, z, params: Params) -> str:
     return "; " + "; ".join(out)
 
 
-#: at a stall of the exact beta leg, continue by pseudo-arclength in beta
-#: (:mod:`softlube.numerics.solvers.cavitation_arclength`) instead of raising. Off: at (1e-3, 0.1, 1) the
-#: branch beyond the stall is vertical in beta (t_b ~ 1e-6, beta constant to 1e-9 over 230
-#: steps while the contact's first groove opens and its pressure falls toward a cavity), and
-#: no step converged there, with or without remeshing (numerics/NOTES.md); an experiment
-#: switch (benchmarks/cavitation_mass.py --arclength)
-ARCLENGTH_BETA = False
-#: arclength steps per stall (each a corrector of <= 20 Newton iterations)
-ARCLENGTH_MAX_STEPS = 2000
-#: accepted arclength steps between remeshes (0: none)
-ARCLENGTH_REMESH_EVERY = 5
-
-
 def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
     """Pseudo-arclength in beta from the converged (m, z) at cur toward beta = target on
     m's nodes, until the branch is past cur.beta and heading to the target; (mesh, z,
@@ -568,7 +520,9 @@ def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
         if not min_film(m2, z2, q.lam) > 0.0:
             m2, z2 = interpolate(mq, pt.z, q, x_new, film_linear=True)
         try:
-            return resolve_at_c(x_new, z2, pt.beta, q, path.p_cav, weights_of, stage)
+            return resolve_at_c(
+                x_new, z2, pt.beta, q, path.p_cav, weights_of, stage, settings=path.settings
+            )
         except ConvergenceError as exc:
             count(exc.iterations or 0)
             raise
@@ -582,26 +536,20 @@ def _arclength_leg(path: _Path, m, z, cur: Params, target: float):
         target,
         ds0=1e-4,
         escape=1e-3 / max(abs(target - cur.beta), 1e-12),
-        max_steps=ARCLENGTH_MAX_STEPS,
+        max_steps=path.cav.arc_max_steps,
         count=count,
-        remesh=remesh if ARCLENGTH_REMESH_EVERY else None,
-        remesh_every=max(ARCLENGTH_REMESH_EVERY, 1),
+        remesh=remesh if path.cav.arc_remesh_every else None,
+        remesh_every=max(path.cav.arc_remesh_every, 1),
         stage=stage,
+        settings=path.settings,
     )
     new = replace(cur, beta=pt.beta)
     return make_mesh(pt.x, new), pt.z, new
 
 
-#: a stalled beta step whose state has a full node right after a reformation with
-#: p - p_cav below this fraction of max |p - p_cav| tries that node cavitated
-FRONT_SWITCH_P = 1e-3
-#: the step in beta taken with the switched node (and the natural steps' restart)
-FRONT_SWITCH_STEP = 1e-4
-
-
 def _front_switch_step(path: _Path, m, z, cur: Params, target: float):
     """At a stall of the beta leg: if the first full node after some reformation carries
-    p - p_cav < FRONT_SWITCH_P max|p - p_cav|, a step of FRONT_SWITCH_STEP toward the
+    p - p_cav < front_switch_p max|p - p_cav|, a step of front_switch_step toward the
     target from the state with that node cavitated (p = p_cav, theta = h*/h, and the
     midpoint before it theta = h*/h_m): (mesh, z, params) or None. Measured (numerics/NOTES.md):
     at (0.0120, 0.689, 4.895, 6.079) the stall at beta = 3.36199 had that node's p at 5e-8
@@ -615,10 +563,11 @@ def _front_switch_step(path: _Path, m, z, cur: Params, target: float):
         return None
     scale = max(float(np.abs(p - path.p_cav).max()), 1e-300)
     j = int(ends[np.argmin(p[ends + 1])]) + 1
-    if not (p[j] - path.p_cav) / scale < FRONT_SWITCH_P or j + 1 >= p.size:
+    cav = path.cav
+    if not (p[j] - path.p_cav) / scale < cav.front_switch_p or j + 1 >= p.size:
         return None
     b_new = cur.beta + math.copysign(
-        min(FRONT_SWITCH_STEP, abs(target - cur.beta)), target - cur.beta
+        min(cav.front_switch_step, abs(target - cur.beta)), target - cur.beta
     )
     pnew = replace(cur, beta=b_new)
     mnew = make_mesh(m.x, pnew)
@@ -632,7 +581,14 @@ def _front_switch_step(path: _Path, m, z, cur: Params, target: float):
     mm2[j - 1] = min(H[0] / hm, 1.0)
     stage = "cavitation continuation in beta"
     try:
-        _, z1 = path.solve(mnew, pack(p2, th2, H, mm2, c), pnew, stage, step_tol=1e-7, max_iter=25)
+        _, z1 = path.solve(
+            mnew,
+            pack(p2, th2, H, mm2, c),
+            pnew,
+            stage,
+            cav.path_step_tol,
+            max_iter=cav.natural_newton_iter,
+        )
     except _BudgetSpent:
         raise
     except ConvergenceError as exc:
@@ -642,30 +598,30 @@ def _front_switch_step(path: _Path, m, z, cur: Params, target: float):
     return mnew, z1, pnew
 
 
-def _unsmooth(path: _Path, m, z, params: Params, stage: str, step_tol: float = 1e-9):
+def _unsmooth(path: _Path, m, z, params: Params, stage: str, step_tol: float):
     """From the path's smoothing eps down to the exact complementarity (eps = 0) on the
     mesh m (not re-adapted: the smoothed fronts sharpen as eps falls, and an indicator
-    adapted to each of them only piles nodes onto fronts that move on), eps /3 per level
-    below EPS_FLOOR to 0. At lam = 5, alpha = 0.1, beta = 1 (7685 nodes): 139 Newton
-    iterations from eps = 1e-3 to 0, where a factor 10 per level stalls at eps = 1e-5."""
+    adapted to each of them only piles nodes onto fronts that move on), eps / eps_factor
+    per level below eps_floor to 0 (``settings.cavitation``)."""
+    cav = path.cav
     while path.eps > 0.0:
-        path.eps = 0.0 if path.eps < EPS_FLOOR else path.eps / 3.0
-        # a smoothed level is only the next level's start: a loose step tolerance (at
-        # lam = 0.005, beta = 0 a level's steps stay at ~1e-6 with the residual at 7e-15)
-        tol_level = step_tol if path.eps == 0.0 else 1e-6
-        m, z = path.solve(m, z, params, stage, step_tol=tol_level, max_iter=60)
+        path.eps = 0.0 if path.eps < cav.eps_floor else path.eps / cav.eps_factor
+        # a smoothed level is only the next level's start: a loose step tolerance
+        tol_level = step_tol if path.eps == 0.0 else cav.ladder_step_tol
+        m, z = path.solve(m, z, params, stage, tol_level, max_iter=cav.ladder_newton_iter)
     return m, z
 
 
 def _exact_on(path: _Path, m, z, params: Params, stage: str, step_tol: float):
     """Solve the exact problem on the mesh m from the state z (carried from another mesh);
-    if semismooth Newton fails from there, go down the smoothing ladder from EPS_RESTART."""
+    if semismooth Newton fails from there, go down the smoothing ladder from eps_restart."""
+    cav = path.cav
     path.eps = 0.0
     try:
-        return path.solve(m, z, params, stage, step_tol=step_tol, max_iter=40)
+        return path.solve(m, z, params, stage, step_tol, max_iter=cav.exact_newton_iter)
     except ConvergenceError:
-        path.eps = EPS_RESTART
-        m, z = path.solve(m, z, params, stage, step_tol=1e-6, max_iter=60)
+        path.eps = cav.eps_restart
+        m, z = path.solve(m, z, params, stage, cav.ladder_step_tol, max_iter=cav.ladder_newton_iter)
         return _unsmooth(path, m, z, params, stage, step_tol=step_tol)
 
 
@@ -696,15 +652,8 @@ def _remesh_exact(
     return _exact_on(path, m2, z2, params, stage, step_tol)
 
 
-#: before the target's refinement the continuation path's spacing floor
-#: (PATH_SPACING_FLOOR) is lowered in FLOOR_STEPS exact re-solves on the path's kappa, by
-#: FLOOR_FACTOR each, the last without a floor (:func:`_floor_removal`)
-FLOOR_STEPS = 3
-FLOOR_FACTOR = 4.0
-
-
 def _floor_removal(path: _Path, m, z, params: Params, step_tol: float):
-    """The path's state re-solved on meshes whose spacing floor falls in FLOOR_STEPS steps to
+    """The path's state re-solved on meshes whose spacing floor falls in floor_steps steps to
     0 (patterned scenes; a smooth cylinder's path has no floor). The floor, 1/8 of the
     pattern's 2 alpha/n_pattern, can be far coarser than the inlet meniscus, whose length is
     ~h*^3/lam (at (lam, alpha, beta) = (0.01, 0.5, 2): 1.0e-2 against 2.7e-4). The state
@@ -713,14 +662,15 @@ def _floor_removal(path: _Path, m, z, params: Params, step_tol: float):
     neither the exact solve nor the ladder converged from it (numerics/NOTES.md).
     When a step fails, the path's own state is returned (the refinement then starts from it,
     as without this step)."""
-    floor = PATH_SPACING_FLOOR * pattern_spacing(params, path.settings.n_pattern)
+    cav = path.cav
+    floor = cav.path_spacing_floor * pattern_spacing(params, path.settings.n_pattern)
     if not math.isfinite(floor):
         return m, z
     stage = "cavitation path floor removal"
     m1, z1 = m, z
     try:
-        for j in range(1, FLOOR_STEPS + 1):
-            d_min = floor / FLOOR_FACTOR**j if j < FLOOR_STEPS else 0.0
+        for j in range(1, cav.floor_steps + 1):
+            d_min = floor / cav.floor_factor**j if j < cav.floor_steps else 0.0
             m1, z1 = _remesh_exact(path, m1, z1, params, stage, path.kappa, step_tol, d_min=d_min)
     except _BudgetSpent:
         raise
@@ -733,7 +683,7 @@ def _floor_removal(path: _Path, m, z, params: Params, step_tol: float):
 _GAUSS3 = np.polynomial.legendre.leggauss(3)
 
 
-def _reformation_intervals(m, z, params: Params, p_cav: float):
+def _reformation_intervals(m, z, params: Params, p_cav: float, p_rounding: float):
     """Per reformation interval e (node e cavitated, node e + 1 full film): e and its wall
     drag, cylinder shear, pressure drag and lift integrals, split at the front x_f.
 
@@ -746,7 +696,7 @@ def _reformation_intervals(m, z, params: Params, p_cav: float):
     :func:`moved_fronts`), clipped to the interval; on [x_e, x_f] the cavity (p = p_cav,
     theta h = h*) and on [x_f, x_{e+1}] the film (theta = 1, p linear from p_cav to
     p_{e+1}), each by 3-point Gauss-Legendre."""
-    ends, _, F = front_ratios(m, z, params, p_cav, FRONT_P_ROUNDING)
+    ends, _, F = front_ratios(m, z, params, p_cav, p_rounding)
     if ends.size == 0:
         return []
     p, _, H, _, c = unpack(z)
@@ -777,9 +727,10 @@ def _reformation_intervals(m, z, params: Params, p_cav: float):
     return out
 
 
-def _forces(m, z, params: Params, p_cav: float):
+def _forces(m, z, params: Params, p_cav: float, p_rounding: float):
     """Wall-form drag (theta-consistent), cylinder shear/pressure parts, lift, and the
-    cumulative (cylinder-form) drag and lift at the nodes."""
+    cumulative (cylinder-form) drag and lift at the nodes (``p_rounding``: of the
+    reformation intervals, :func:`front_ratios`)."""
     lam = params.lam
     p, th, H, mm, c = unpack(z)
     v = interval_state(m, z, lam)
@@ -802,7 +753,7 @@ def _forces(m, z, params: Params, p_cav: float):
         -surface_slope(m.x[1:], params) * p[1:],
     )
     lift_i = m.d * 0.5 * (p[:-1] + p[1:]) + m.d**2 * (v["FL"] - v["FR"]) / 12.0
-    for e, parts in _reformation_intervals(m, z, params, p_cav):
+    for e, parts in _reformation_intervals(m, z, params, p_cav, p_rounding):
         wall_i[e], shear_i[e], pres_i[e], lift_i[e] = parts
     x0, xn = m.x[0], m.x[-1]
     rt = right_tails(xn, c, H[-1], params, p_cav)
@@ -823,18 +774,10 @@ def _forces(m, z, params: Params, p_cav: float):
     return {k: float(val) for k, val in out.items()}, cum, cum_l
 
 
-def _scalars(m, z, params, p_cav):
-    f = _forces(m, z, params, p_cav)[0]
+def _scalars(m, z, params, p_cav, p_rounding):
+    f = _forces(m, z, params, p_cav, p_rounding)[0]
     _, _, H, _, c = unpack(z)
     return np.array([c, H[0], 0.75 * f["drag"]])
-
-
-#: Largest cavity flux defect max |theta h/h* - 1| a returned solution may carry. Not an
-#: accuracy claim: a guard against the plain rows' interior-zone defect (0.54 at (lam,
-#: alpha, beta) = (5, 0.1, 1)), which the reformation rows remove (1.4e-12 in that zone,
-#: 1.7e-5 in its exit zone; smooth cylinders 1e-8 or less): it refuses any answer where
-#: they did not, e.g. a zone whose last node lies on the indicator's ramp.
-MASS_DEFECT_LIMIT = 1e-3
 
 
 def mass_defects(x, h, theta, h_star, zones) -> tuple[float, ...]:
@@ -875,42 +818,46 @@ def solve_cavitation(
     p_cav: float = 0.0,
     *,
     settings: SolverSettings = DEFAULT_SETTINGS,
-    max_refinements: int = 8,
     check_mass: bool = True,
 ) -> CavitationSolution:
     """Solve the fixed-load cavitation model (see module docstring); tol as in ``solve``.
 
     Raises ``ConvergenceError`` (stage "cavitation mass conservation") when a cavitated zone
     of the converged discrete solution does not conserve mass (:func:`mass_defects` above
-    ``MASS_DEFECT_LIMIT``; a guard: the reformation rows make interior zones conserve mass,
+    ``settings.cavitation.mass_defect_limit``; a guard: the reformation rows make interior zones conserve mass,
     numerics/NOTES.md), and such an answer is not returned.
     Raises ``ConvergenceError`` (stage "cavitation reformation") when a reformation front
-    is not where p is continuous (:func:`front_ratios` above ``FRONT_RATIO``; every exact
+    is not where p is continuous (:func:`front_ratios` above ``front_ratio``; every exact
     solve moves such fronts, :func:`moved_fronts`, so this guards a front that could not be
     moved, e.g. one whose film slope F <= 0 after it).
     ``check_mass=False`` returns it anyway, for diagnosing the defect."""
     t0 = time.perf_counter()
     p_cav = check_p_cav(p_cav)
-    path = _Path(p_cav, (2880.0 * max(tol, 1e-5) / 2000.0) ** 0.2, settings)
-    x_hat, max_nodes = settings.x_hat, settings.max_nodes
-    lam0 = max(params.lam, LAM_RIGID)
-    # the pattern switched on at the target lam (after the smooth cylinder's lam leg) or at
-    # lam0 (before it): see PATTERN_AT_TARGET
-    late = PATTERN_AT_TARGET and params.lam < lam0
+    cav = settings.cavitation
+    path = _Path(p_cav, _kappa(max(tol, settings.kappa_tol_path), settings), settings)
+    max_nodes = settings.max_nodes
+    lam0 = max(params.lam, cav.lam_rigid)
+    # patterned scenes below lam0: down in lam on the smooth cylinder (exact rows, beta = 0),
+    # then the pattern switched on in beta at the target lam. (Switched on at lam0 with the
+    # lam leg run with the pattern, below lam ~ 4 at alpha = 0.1, beta = 1 the leg did not
+    # finish in 600 s: its interior zone's reformation front walked about one node per 1-3
+    # Newton iterations; the two routes reach different states at small lam, and at
+    # (0.5, 0.1, 1) this one gives the zone-shooting reference's one-zone state.)
+    late = params.lam < lam0
     if params.beta == 0.0 or late:  # one exit cavity: the exact rows follow the path (tested)
         path.eps = 0.0
-    x, p, th, Hs, c = _rigid_start(lam0, x_hat)
+    x, p, th, Hs, c = _rigid_start(lam0, settings)
     cur = Params(lam0, params.alpha, 0.0, params.phase)
     m = make_mesh(x, cur)
     xm = m.xm
     thm = np.interp(xm, x, th)
     z = pack(p, th, np.full(x.size, Hs), thm, c)
-    m, z = path.solve(m, z, cur, "cavitation rigid start", step_tol=1e-7)
-    m, z = path.remesh(m, z, cur, "cavitation rigid start", step_tol=1e-7)
+    m, z = path.solve(m, z, cur, "cavitation rigid start", cav.path_step_tol)
+    m, z = path.remesh(m, z, cur, "cavitation rigid start", cav.path_step_tol)
     if late:
-        m, z, cur = _continue(path, m, z, cur, "loglam", max(params.lam, PATTERN_LAM_MIN))
+        m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     if params.beta != 0.0:
-        path.eps = EPS_PATH
+        path.eps = cav.eps_path
         if late:
             # the beta leg at the target lam with the exact rows and the reformation rows
             # (eps = 0, the outer loop of _Path._outer): with the smoothed plain rows lam =
@@ -923,32 +870,33 @@ def solve_cavitation(
         # lam = 100: 30 iterations, no convergence; the beta leg below is the continuation)
         x_p = adapted_nodes(m, z, params, path.kappa, m.x[-1], settings)
         m, z = interpolate(m, z, cur, x_p)
-        m, z = path.solve(m, z, cur, "cavitation pattern mesh", step_tol=1e-7)
+        m, z = path.solve(m, z, cur, "cavitation pattern mesh", cav.path_step_tol)
         m, z, cur = _continue(path, m, z, cur, "beta", params.beta)
     if params.lam < cur.lam:
         m, z, cur = _continue(path, m, z, cur, "loglam", params.lam)
     path.cavity_weight = 1.0
-    m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal")
-    kappa = (2880.0 * tol / 2000.0) ** 0.2
-    step_tol = min(1e-11, 1e-3 * tol)
+    m, z = _unsmooth(path, m, z, params, "cavitation smoothing removal", cav.unsmooth_step_tol)
+    kappa = _kappa(tol, settings)
+    step_tol = min(settings.newton_step_tol, 1e-3 * tol)
     # the refinement's exact solves start from carried states whose rupture midpoints can sit
     # on the Fischer-Burmeister corner (numerics/NOTES.md, the large-lam stalls)
     path.corners = True
-    path.p_rounding = FRONT_P_ROUNDING
+    path.p_rounding = cav.front_p_rounding
     m, z = _floor_removal(path, m, z, params, step_tol)
     err = math.inf
-    for _ in range(max_refinements):
+    goal = settings.estimate_safety * tol
+    for _ in range(settings.max_refinements):
         m, z = _remesh_exact(path, m, z, params, "cavitation mesh refinement", kappa, step_tol)
-        q_f = _scalars(m, z, params, p_cav)
+        q_f = _scalars(m, z, params, p_cav, path.p_rounding)
         mc, zc = interpolate(m, z, params, m.x[::2], regimes=True, p_cav=path.p_cav)
         mc, zc = _exact_on(path, mc, zc, params, "cavitation Richardson coarse mesh", step_tol)
-        q_c = _scalars(mc, zc, params, p_cav)
+        q_c = _scalars(mc, zc, params, p_cav, path.p_rounding)
         scale = np.array([max(abs(q_f[0]), abs(q_f[1])), abs(q_f[1]), abs(q_f[2])])
-        err = float((np.abs(q_f - q_c) / RICHARDSON_DIVISOR / scale).max())
-        if err <= 0.5 * tol or m.x.size > max_nodes:
+        err = float((np.abs(q_f - q_c) / cav.richardson_divisor / scale).max())
+        if err <= goal or m.x.size > max_nodes:
             break
-        kappa *= min(0.9, max(0.3, (0.4 * tol / err) ** 0.25))
-    if not err <= 0.5 * tol:
+        kappa *= min(0.9, max(0.3, (0.8 * goal / err) ** 0.25))
+    if not err <= goal:
         raise ConvergenceError(
             f"mesh refinement did not reach tol={tol:g} (estimate {err:.2e}, {m.x.size} nodes)",
             residual=err,
@@ -957,16 +905,16 @@ def solve_cavitation(
             stage="cavitation mesh refinement",
             status=Status.MESH_REFINEMENT,
         )
-    f, cum_d, cum_l = _forces(m, z, params, p_cav)
+    f, cum_d, cum_l = _forces(m, z, params, p_cav, path.p_rounding)
     p, th, H, _, c = unpack(z)
     rt = right_tails(m.x[-1], c, H[-1], params, p_cav)
     zones = _zones(m.x, th, rt["full"])
     defects = mass_defects(m.x, p + m.g - c, th, H[0], zones)
-    if check_mass and defects and max(defects) > MASS_DEFECT_LIMIT:
+    if check_mass and defects and max(defects) > cav.mass_defect_limit:
         k = int(np.argmax(defects))
         raise ConvergenceError(
             f"the cavitated zone ({zones[k][0]:.4g}, {zones[k][1]:.4g}) does not conserve mass: "
-            f"max |theta h/h* - 1| = {defects[k]:.2g} > {MASS_DEFECT_LIMIT:g} (the scheme's "
+            f"max |theta h/h* - 1| = {defects[k]:.2g} > {cav.mass_defect_limit:g} (the scheme's "
             "interior-zone defect on patterned scenes, numerics/NOTES.md)",
             residual=defects[k],
             iterations=path.iterations,
@@ -974,12 +922,12 @@ def solve_cavitation(
             stage="cavitation mass conservation",
             status=Status.MASS_DEFECT,
         )
-    ends, R, _ = front_ratios(m, z, params, p_cav, FRONT_P_ROUNDING)
-    if check_mass and R.size and not R.max() <= FRONT_RATIO:
+    ends, R, _ = front_ratios(m, z, params, p_cav, cav.front_p_rounding)
+    if check_mass and R.size and not R.max() <= cav.front_ratio:
         k = int(np.argmax(R))
         raise ConvergenceError(
             f"the pressure after the reformation at x = {m.x[ends[k] + 1]:.6g} is {R[k]:.3g} "
-            f"times what the film builds over the interval before it (> {FRONT_RATIO:g}: p is "
+            f"times what the film builds over the interval before it (> {cav.front_ratio:g}: p is "
             "continuous at a reformation; a discrete state whose cavity runs past its front, "
             "numerics/NOTES.md)",
             residual=float(R[k]),

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -34,8 +34,9 @@ from ..discretisation.cavitation_rows import min_film, residual_and_jacobian, so
 from ..discretisation.mesh import make_mesh
 from ..errors import ConvergenceError, Status
 from ..params import Params
+from ..settings import DEFAULT_SETTINGS, SolverSettings
 from .newton import newton as damped_newton
-from .semismooth import _SEMISMOOTH, RESIDUAL_FLOOR, _scaled_step
+from .semismooth import _scaled_step, semismooth_settings
 
 __all__ = ["ArcPoint", "arclength_beta", "tangent"]
 
@@ -122,7 +123,6 @@ class _ArcSystem:
     tz: np.ndarray  # W-weighted tangent (the constraint row's z part)
     tb: float
     Z_pred: np.ndarray
-    last: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
     def params(self) -> Params:
@@ -136,7 +136,6 @@ class _ArcSystem:
         )
         a = float(self.tz @ (z - self.Z_pred[:-1])) + self.tb * (b - self.Z_pred[-1])
         R = np.concatenate([r, [a]])
-        self.last["r"] = float(np.abs(R).max())
         if not jacobian:
             return R, None
         rb = beta_derivative(self.x, z, pb, self.p_cav, self.P_s, self.w)
@@ -150,21 +149,28 @@ class _ArcSystem:
         Jz, rb = J
         return _bordered(Jz, rb, self.tz, self.tb, rhs)
 
-    def step_size(self, dZ, Z) -> float:
-        if self.last.get("r", np.inf) <= RESIDUAL_FLOOR * max(1.0, self.P_s):
-            return 0.0
+    @staticmethod
+    def step_size(dZ, Z) -> float:
         return max(_scaled_step(dZ[:-1], Z[:-1]), abs(dZ[-1]))
 
 
-def _solve_constrained(x, Z, tw, Zp, params, p_cav, P_s, weights_of, stage, max_iter, outer=8):
+def _solve_constrained(x, Z, tw, Zp, params, p_cav, P_s, weights_of, stage, max_iter, settings):
     """Newton on r(z; beta) = 0, <tw, Z - Zp> = 0 from Z on the nodes x; the reformation
-    rows' weights from Z, updated from each solution until they settle."""
+    rows' weights from Z, updated from each solution until they settle (at most
+    ``settings.cavitation.outer_max`` times)."""
     iters = 0
     w = weights_of(Z[:-1])
-    for _ in range(outer):
+    cav = settings.cavitation
+    for _ in range(cav.outer_max):
         sysm = _ArcSystem(x, params, p_cav, P_s, w, tw[:-1], float(tw[-1]), Zp)
         res = damped_newton(
-            sysm, Z, step_tol=1e-7, max_iter=max_iter, stage=stage, settings=_SEMISMOOTH
+            sysm,
+            Z,
+            step_tol=cav.path_step_tol,
+            max_iter=max_iter,
+            stage=stage,
+            settings=semismooth_settings(settings),
+            residual_floor=cav.residual_floor * max(1.0, P_s),
         )
         Z, iters = res.z, iters + res.iterations
         w_next = weights_of(Z[:-1])
@@ -180,22 +186,28 @@ def _solve_constrained(x, Z, tw, Zp, params, p_cav, P_s, weights_of, stage, max_
     )
 
 
-def _correct(pt: ArcPoint, t, ds, params, p_cav, weights_of, stage, max_iter):
+def _correct(pt: ArcPoint, t, ds, params, p_cav, weights_of, stage, max_iter, settings):
     """Predictor pt + ds t, then the extended system's Newton (Keller's constraint)."""
     W = _weights(pt.z)
     Zp = np.concatenate([pt.z, [pt.beta]]) + ds * t
     P_s = max(float(np.abs(unpack(pt.z)[0]).max()), 1e-12)
-    return _solve_constrained(pt.x, Zp, W * t, Zp, params, p_cav, P_s, weights_of, stage, max_iter)
+    return _solve_constrained(
+        pt.x, Zp, W * t, Zp, params, p_cav, P_s, weights_of, stage, max_iter, settings
+    )
 
 
-def resolve_at_c(x, z, beta, params, p_cav, weights_of, stage, max_iter=30):
+def resolve_at_c(
+    x, z, beta, params, p_cav, weights_of, stage, max_iter=30, settings=DEFAULT_SETTINGS
+):
     """The branch point on the nodes x with c = z's c (beta free): the re-solve after a
     remesh, regular where the branch is vertical in beta (a fixed-beta solve is not)."""
     Z = np.concatenate([z, [beta]])
     tw = np.zeros(Z.size)
     tw[-2] = 1.0
     P_s = max(float(np.abs(unpack(z)[0]).max()), 1e-12)
-    return _solve_constrained(x, Z, tw, Z.copy(), params, p_cav, P_s, weights_of, stage, max_iter)
+    return _solve_constrained(
+        x, Z, tw, Z.copy(), params, p_cav, P_s, weights_of, stage, max_iter, settings
+    )
 
 
 def arclength_beta(
@@ -213,6 +225,7 @@ def arclength_beta(
     remesh=None,
     remesh_every: int = 5,
     stage: str = "cavitation arclength in beta",
+    settings: SolverSettings = DEFAULT_SETTINGS,
 ):
     """Pseudo-arclength steps from the converged pt toward beta_end on pt's nodes.
 
@@ -229,7 +242,7 @@ def arclength_beta(
     prev, accepted = None, 0
     for _ in range(max_steps):
         try:
-            new, it = _correct(pt, t, ds, params, p_cav, weights_of, stage, 20)
+            new, it = _correct(pt, t, ds, params, p_cav, weights_of, stage, 20, settings)
             if count is not None:
                 count(it)
         except ConvergenceError as exc:

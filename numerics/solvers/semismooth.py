@@ -15,7 +15,7 @@ so the indicator concentrates nodes there (the spacing settles at ~kappa^5/|jump
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sps
@@ -36,10 +36,17 @@ from ..models.cavitation import cavity_indicator
 from ..models.far_field import pressure_tail
 from ..models.full_sommerfeld import surface
 from ..params import Params
-from ..settings import DEFAULT_SETTINGS, SolverSettings
+from ..settings import DEFAULT_SETTINGS, CavitationSettings, SolverSettings
 from .newton import newton as damped_newton
 
-__all__ = ["CavProblem", "adapted_nodes", "corner_branches", "interpolate", "newton"]
+__all__ = [
+    "CavProblem",
+    "adapted_nodes",
+    "corner_branches",
+    "interpolate",
+    "newton",
+    "semismooth_settings",
+]
 
 log = logging.getLogger(__name__)
 
@@ -89,10 +96,6 @@ def _scaled_step(dz, z):
     )
 
 
-#: a residual max-norm at which Newton stops (relative to max(1, P_s)): rounding level
-RESIDUAL_FLOOR = 1e-14
-
-
 @dataclass(frozen=True)
 class CavSystem:
     """The discrete cavitation problem on one mesh, in the form the generic Newton of
@@ -104,9 +107,8 @@ class CavSystem:
     #: the corner rule of :meth:`solve` on (the target's refinement; the continuation path
     #: keeps the plain semismooth steps)
     corners: bool = False
-    #: max-norm of the residual last evaluated (Newton evaluates the current iterate last
-    #: before it measures the step)
-    last: dict = field(default_factory=dict, compare=False, repr=False)
+    #: |(a, b)| below which a midpoint's Fischer-Burmeister arguments are at the corner
+    corner_radius: float = CavitationSettings.corner_radius
 
     @property
     def params(self) -> Params:
@@ -114,7 +116,6 @@ class CavSystem:
 
     def residual(self, z, jacobian=True):
         r, J = self.prob.residual(self.mesh, z, jacobian)
-        self.last["r"] = float(np.abs(r).max())
         return r, (None if J is None else _Linearisation(J, z))
 
     def admissible(self, z) -> bool:
@@ -127,7 +128,7 @@ class CavSystem:
         dz = solve_linear(lin.J, rhs)
         if self.prob.eps > 0.0 or not self.corners:
             return dz
-        fix = corner_branches(self.mesh, self.prob, lin.z, dz)
+        fix = corner_branches(self.mesh, self.prob, lin.z, dz, self.corner_radius)
         if fix is None:
             return dz
         rows, A_rows, b_rows, rhs_rows = fix
@@ -140,13 +141,9 @@ class CavSystem:
         log.debug("semismooth step: %d Fischer-Burmeister corner rows on a branch", rows.size)
         return solve_linear(CavJacobian(A=A, b=b, l=lin.J.l, d=lin.J.d), rhs2)
 
-    def step_size(self, dz, z) -> float:
-        """The scaled step; 0 once the residual is at the rounding floor (RESIDUAL_FLOOR
-        times max(1, P_s)), where a badly conditioned system's steps stay above step_tol:
-        lam = 0.05, alpha = 0.1, beta = 4, residual 9.9e-16 and steps of 1e-8 for 40
-        iterations of the refined mesh's exact solve."""
-        if self.last.get("r", np.inf) <= RESIDUAL_FLOOR * max(1.0, self.prob.P_s):
-            return 0.0
+    @staticmethod
+    def step_size(dz, z) -> float:
+        """The scaled step (Newton's ``residual_floor`` stops it at rounding level)."""
         return _scaled_step(dz, z)
 
 
@@ -158,15 +155,16 @@ class _Linearisation:
     z: np.ndarray
 
 
-#: a midpoint's Fischer-Burmeister arguments (a, b) = ((p_m - p_cav)/P_s, 1 - m) are at the
-#: corner when r = |(a, b)| < CORNER_RADIUS and the Newton step moves them by more than r
-CORNER_RADIUS = 1e-6
-
-
-def corner_branches(mesh: Mesh, prob: CavProblem, z: np.ndarray, dz: np.ndarray):
+def corner_branches(
+    mesh: Mesh,
+    prob: CavProblem,
+    z: np.ndarray,
+    dz: np.ndarray,
+    radius: float = CavitationSettings.corner_radius,
+):
     """The exact midpoint rows phi(a, b) = a + b - sqrt(a^2 + b^2) = 0, a = (p_m - p_cav)/P_s,
     b = 1 - m (w_i = 0: the plain Fischer-Burmeister row), whose linearisation the Newton
-    step dz leaves: r = |(a, b)| < CORNER_RADIUS and |(da, db)| > r. phi is positively
+    step dz leaves: r = |(a, b)| < ``radius`` and |(da, db)| > r. phi is positively
     homogeneous of degree 1 with its kink at the corner a = b = 0, so its linearisation at z
     holds over a distance ~r only; a step that needs to
     go further (the solution on the other branch, far from the corner) was cut by the line
@@ -197,7 +195,7 @@ def corner_branches(mesh: Mesh, prob: CavProblem, z: np.ndarray, dz: np.ndarray)
     )
     da, db = step / prob.P_s, -dm
     rad = np.hypot(a, b)
-    hit = np.flatnonzero((rad < CORNER_RADIUS) & (np.hypot(da, db) > rad) & (w == 0.0))
+    hit = np.flatnonzero((rad < radius) & (np.hypot(da, db) > rad) & (w == 0.0))
     if hit.size == 0:
         return None
     cav = (a + da)[hit] < (b + db)[hit]
@@ -227,12 +225,17 @@ def corner_branches(mesh: Mesh, prob: CavProblem, z: np.ndarray, dz: np.ndarray)
     return rows, A_rows, b_rows, rhs_rows
 
 
-#: the semismooth iteration's line search: a weaker sufficient decrease and deeper cuts
-#: than the smooth model's (a generalised Jacobian is only locally a descent direction
-#: near the switching points), and a rounding floor of 1e-13
-_SEMISMOOTH = replace(
-    DEFAULT_SETTINGS, line_search_decrease=1e-4, line_search_min=1e-8, line_search_floor=1e-13
-)
+def semismooth_settings(settings: SolverSettings) -> SolverSettings:
+    """The caller's settings with the semismooth line search of ``settings.cavitation``: a
+    weaker sufficient decrease and deeper cuts than the smooth model's (a generalised
+    Jacobian is only locally a descent direction near the switching points)."""
+    cav = settings.cavitation
+    return replace(
+        settings,
+        line_search_decrease=cav.line_search_decrease,
+        line_search_min=cav.line_search_min,
+        line_search_floor=cav.line_search_floor,
+    )
 
 
 def newton(
@@ -244,17 +247,21 @@ def newton(
     max_iter: int = 40,
     stage: str = "newton",
     corners: bool = False,
+    settings: SolverSettings = DEFAULT_SETTINGS,
 ):
     """Semismooth Newton: the generic damped Newton (:func:`softlube.numerics.solvers.newton.newton`) on
-    :class:`CavSystem` (``corners``: its corner rule on); returns (z, iterations).
-    ConvergenceError on failure."""
+    :class:`CavSystem` (``corners``: its corner rule on), with the line search of
+    :func:`semismooth_settings` and the residual floor ``settings.cavitation.residual_floor``
+    max(1, P_s); returns (z, iterations). ConvergenceError on failure."""
+    cav = settings.cavitation
     res = damped_newton(
-        CavSystem(mesh, prob, corners),
+        CavSystem(mesh, prob, corners, cav.corner_radius),
         z0,
         step_tol=step_tol,
         max_iter=max_iter,
         stage=stage,
-        settings=_SEMISMOOTH,
+        settings=semismooth_settings(settings),
+        residual_floor=cav.residual_floor * max(1.0, prob.P_s),
     )
     return res.z, res.iterations
 
@@ -286,7 +293,7 @@ def adapted_nodes(
 ) -> np.ndarray:
     """Nodes on [-X, X] equidistributing kappa/|F''''|^(1/5), with the pattern floor and
     the far-field grading of :mod:`softlube.numerics.discretisation.mesh`; no spacing below ``d_min`` (the
-    continuation path's meshes, see ``cavitation_solver.PATH_SPACING_FLOOR``)."""
+    continuation path's meshes, ``settings.cavitation.path_spacing_floor``)."""
     y, F, P, T = merged(mesh, z, params.lam)
     H, c = unpack(z)[2][0], z[-1]
     h = P + surface(y, params) - c
