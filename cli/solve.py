@@ -74,12 +74,12 @@ def add_arguments(ap) -> None:
         "bvp: scipy solve_bvp, an independent cross-check; shooting: the "
         "paper's RK45 shooting, a (slow) baseline",
     )
-    from ..numerics.solve import MODELS, OWN_SOLVER_MODELS, REDUCED_MODELS
+    from ..numerics.solve import MODELS
 
     ap.add_argument(
         "--model",
         default="full",
-        choices=[*MODELS, *OWN_SOLVER_MODELS, *REDUCED_MODELS, "auto"],
+        choices=list(MODELS),
         help="full: Reynolds + Winkler + load (full Sommerfeld, the paper's "
         "model); cavitation: mass-conserving Elrod-Adams cavitation at "
         "--p-cav (smooth cylinders only so far); rigid (lam >= 13.7), "

@@ -1,20 +1,28 @@
 """The public entry point: ``solve(params, tol, method, model)`` validates and dispatches.
 
-Models (the equations): "full" (full Sommerfeld, the paper's model and the default: a
-:class:`~softlube.numerics.models.model.Model` record, :mod:`softlube.numerics.models.full_sommerfeld`); "cavitation" (mass-conserving
-Elrod-Adams cavitation, its own unknowns and solver, :mod:`softlube.numerics.solvers.cavitation`); the reduced
-models "rigid", "homogenised", "dry", whose error_estimate is the model's own error; and
-"auto", the cheapest of them that meets tol (full otherwise). Methods (how the full model is
-solved): "newton" (adaptive Hermite-Simpson + Newton with continuation, the primary solver),
-"bvp" (scipy's solve_bvp, a cross-check) and "shooting" (the paper's RK45 shooting, a
-baseline).
+Models (the equations) are the entries of one registry, :data:`MODELS` (name ->
+:class:`ModelSpec`): "full" (full Sommerfeld, the paper's model and the default: a
+:class:`~softlube.numerics.models.model.Model` record,
+:mod:`softlube.numerics.models.full_sommerfeld`); "cavitation" (mass-conserving Elrod-Adams
+cavitation, :mod:`softlube.numerics.solvers.cavitation`); the reduced models "rigid",
+"homogenised", "dry", whose error_estimate is the model's own error; and "auto", the cheapest
+of them that meets tol (full otherwise). Every spec's solver has the one signature
+``solver(params, tol, *, method, start, settings, p_cav) -> Solution``. Methods (how the full
+model is solved), :data:`METHODS`: "newton" (adaptive Hermite-Simpson + Newton with
+continuation, the primary solver), "bvp" (scipy's solve_bvp, a cross-check) and "shooting"
+(the paper's RK45 shooting, a baseline), each ``method(params, tol, *, start, settings,
+model) -> Solution``.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 from .crosscheck.bvp import solve_bvp_method
 from .crosscheck.shooting import solve_shooting
 from .models.full_sommerfeld import FULL_SOMMERFELD
+from .models.model import Model
 from .params import Params
 from .reduced.auto import solve_auto
 from .reduced.dry import solve_dry
@@ -25,32 +33,97 @@ from .solution import Solution
 from .solvers.cavitation import solve_cavitation
 from .solvers.strategy import solve_newton
 
-__all__ = ["METHODS", "MODELS", "OWN_SOLVER_MODELS", "REDUCED_MODELS", "TOL_RANGE", "solve"]
+__all__ = ["METHODS", "MODELS", "TOL_RANGE", "ModelSpec", "solve"]
 
-#: model name -> the model's equations (a :class:`~softlube.numerics.models.model.Model`)
-MODELS = {"full": FULL_SOMMERFELD}
-#: method name -> solver(params, tol, *, start, settings, model) -> Solution
-METHODS = {
-    "newton": solve_newton,
-    "bvp": lambda params, tol, *, start, settings, model: solve_bvp_method(
-        params, tol, settings=settings, model=model
-    ),
-    "shooting": lambda params, tol, *, start, settings, model: solve_shooting(
-        params, tol, start=start, model=model
-    ),
-}
-#: models with their own unknowns and solver (method "newton" only):
-#: name -> solver(params, tol, *, p_cav, settings) -> Solution
-OWN_SOLVER_MODELS = {
-    "cavitation": lambda params, tol, *, p_cav, settings: solve_cavitation(
-        params, tol, p_cav, settings=settings
-    )
-}
-#: reduced models (and "auto"): name -> solver(params, tol) -> Solution whose
-#: error_estimate is the model's own error; they take no method (the closed forms and the
-#: homogenised solve are their own)
-REDUCED_MODELS = {"rigid": solve_rigid, "homogenised": solve_homogenised, "dry": solve_dry}
 TOL_RANGE = (1e-12, 1e-2)
+
+
+def _bvp(params, tol, *, start, settings, model) -> Solution:
+    """scipy's solve_bvp on the truncated problem (``start`` not used)."""
+    return solve_bvp_method(params, tol, settings=settings, model=model)
+
+
+def _shooting(params, tol, *, start, settings, model) -> Solution:
+    """The paper's RK45 shooting (``settings`` not used: its budgets are its own)."""
+    return solve_shooting(params, tol, start=start, model=model)
+
+
+#: method name -> solver(params, tol, *, start, settings, model) -> Solution
+METHODS: dict[str, Callable[..., Solution]] = {
+    "newton": solve_newton,
+    "bvp": _bvp,
+    "shooting": _shooting,
+}
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """One model of :data:`MODELS`.
+
+    Attributes
+    ----------
+    name : str
+        The registry key (what ``Solution.model`` reports).
+    solver : callable
+        ``solver(params, tol, *, method, start, settings, p_cav) -> Solution``.
+    methods : tuple of str
+        The methods it accepts (empty: a reduced model, which ignores ``method``).
+    p_cav : bool
+        Whether it takes a cavitation pressure (every other model requires p_cav = 0).
+    reduced : bool
+        A reduced model (or "auto"): its error_estimate is the model's own error, and it
+        ignores ``method``, ``start`` and ``settings``.
+    model : Model or None
+        The equations as a :class:`~softlube.numerics.models.model.Model` record, where the
+        model is one (solved by the shared System, Newton and strategy).
+    """
+
+    name: str
+    solver: Callable[..., Solution]
+    methods: tuple[str, ...] = ()
+    p_cav: bool = False
+    reduced: bool = False
+    model: Model | None = None
+
+
+def _full(params, tol, *, method, start, settings, p_cav) -> Solution:
+    """Full Sommerfeld by ``method``."""
+    return METHODS[method](params, tol, start=start, settings=settings, model=FULL_SOMMERFELD)
+
+
+def _cavitation(params, tol, *, method, start, settings, p_cav) -> Solution:
+    """The Elrod-Adams cavitation model at p_cav (method "newton"; ``start`` not used)."""
+    return solve_cavitation(params, tol, p_cav, settings=settings)
+
+
+def _reduced(solver: Callable[[Params, float], Solution]) -> Callable[..., Solution]:
+    """A reduced model's ``solver(params, tol)`` in the registry's signature."""
+
+    def solve_reduced(params, tol, *, method, start, settings, p_cav) -> Solution:
+        return solver(params, tol)
+
+    solve_reduced.__doc__ = solver.__doc__
+    return solve_reduced
+
+
+def _auto(params, tol, *, method, start, settings, p_cav) -> Solution:
+    """The cheapest model whose estimate is <= tol, else full with ``method``."""
+    return solve_auto(
+        params,
+        tol,
+        lambda p, t: METHODS[method](p, t, start=start, settings=settings, model=FULL_SOMMERFELD),
+    )
+
+
+#: model name -> :class:`ModelSpec`
+MODELS: dict[str, ModelSpec] = {
+    "full": ModelSpec("full", _full, tuple(METHODS), model=FULL_SOMMERFELD),
+    "cavitation": ModelSpec("cavitation", _cavitation, ("newton",), p_cav=True),
+    "rigid": ModelSpec("rigid", _reduced(solve_rigid), reduced=True),
+    "homogenised": ModelSpec("homogenised", _reduced(solve_homogenised), reduced=True),
+    "dry": ModelSpec("dry", _reduced(solve_dry), reduced=True),
+    "auto": ModelSpec("auto", _auto, reduced=True),
+}
 
 
 def _check_tol(tol) -> float:
@@ -88,13 +161,13 @@ def solve(
         "bvp": scipy.integrate.solve_bvp, an independent cross-check (slower).
         "shooting": the paper's method, RK45 shooting (a baseline; :mod:`softlube.numerics.crosscheck.shooting`).
     model : {"full", "cavitation", "rigid", "homogenised", "dry", "auto"}
-        The equations solved: "full" (full Sommerfeld, :data:`MODELS`) or "cavitation"
+        The equations solved (:data:`MODELS`): "full" (full Sommerfeld) or "cavitation"
         (mass-conserving Elrod-Adams cavitation at p_cav, :mod:`softlube.numerics.models.cavitation`; method
         "newton" only, ``start`` not used; returns a ``CavitationSolution`` with theta);
-        or a reduced model (:data:`REDUCED_MODELS`: rigid small deformation, lam >= 13.7;
-        two-scale homogenised; dry, smooth lam <= 0.3) whose ``error_estimate`` is the
-        model's own error; or "auto": the cheapest of these whose estimate is <= tol, else
-        full with ``method`` (``Solution.notes`` says which and why; :mod:`softlube.numerics.reduced.auto`).
+        or a reduced model (rigid small deformation, lam >= 13.7; two-scale homogenised;
+        dry, smooth lam <= 0.3) whose ``error_estimate`` is the model's own error; or
+        "auto": the cheapest of these whose estimate is <= tol, else full with ``method``
+        (``Solution.notes`` says which and why; :mod:`softlube.numerics.reduced.auto`).
         Reduced models ignore ``method``, ``start``, ``settings``.
     p_cav : float
         Cavitation pressure (<= 0; 0 is the ambient pressure) of model "cavitation".
@@ -115,38 +188,25 @@ def solve(
         Bad ``tol``, ``method``, ``model`` or ``start``.
     ConvergenceError
         The solve did not converge; carries residual, iterations, the parameters where
-        continuation stopped and the stage.
+        continuation stopped, the stage and the status.
     """
     if not isinstance(params, Params):
         raise TypeError(f"params must be a softlube.Params, got {type(params).__name__}")
     tol_f = _check_tol(tol)
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    names = [*MODELS, *OWN_SOLVER_MODELS, *REDUCED_MODELS, "auto"]
-    if model not in names:
-        raise ValueError(f"model must be one of {', '.join(names)}, got {model!r}")
-    if model in REDUCED_MODELS or model == "auto":
-        if p_cav != 0.0:
-            raise ValueError(
-                f"p_cav applies to model cavitation only, got p_cav={p_cav!r} with model {model!r}"
-            )
-        if model != "auto":
-            return REDUCED_MODELS[model](params, tol_f)
-        return solve_auto(
-            params,
-            tol_f,
-            lambda p, t: METHODS[method](
-                p, t, start=start, settings=settings, model=MODELS["full"]
-            ),
-        )
-    if not isinstance(settings, SolverSettings):
-        raise TypeError(f"settings must be a SolverSettings, got {type(settings).__name__}")
-    if model in OWN_SOLVER_MODELS:
-        if method != "newton":
-            raise ValueError(f"method must be newton for model {model}, got {method!r}")
-        return OWN_SOLVER_MODELS[model](params, tol_f, p_cav=p_cav, settings=settings)
-    if p_cav != 0.0:
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {', '.join(MODELS)}, got {model!r}")
+    spec = MODELS[model]
+    if p_cav != 0.0 and not spec.p_cav:
         raise ValueError(
             f"p_cav applies to model cavitation only, got p_cav={p_cav!r} with model {model!r}"
         )
-    return METHODS[method](params, tol_f, start=start, settings=settings, model=MODELS[model])
+    if not spec.reduced:
+        if not isinstance(settings, SolverSettings):
+            raise TypeError(f"settings must be a SolverSettings, got {type(settings).__name__}")
+        if method not in spec.methods:
+            raise ValueError(
+                f"method must be {' or '.join(spec.methods)} for model {model}, got {method!r}"
+            )
+    return spec.solver(params, tol_f, method=method, start=start, settings=settings, p_cav=p_cav)

@@ -70,7 +70,7 @@ def test_iteration_cap():
 
 def test_start_with_h_below_zero():
     params = n.Params(5.0, 0.1)
-    system, z = _rigid_start(params, n.DEFAULT_SETTINGS, n.MODELS["full"])
+    system, z = _rigid_start(params, n.DEFAULT_SETTINGS, n.MODELS["full"].model)
     bad = z.copy()
     bad[0:-1:2] -= 1e3  # p far below -(g - c): the film is negative everywhere
     with pytest.raises(n.ConvergenceError) as info:
@@ -222,3 +222,20 @@ def test_failure_tables_read_the_status_not_the_message():
     assert e.diagnostics()["status"] == "stiff"
     with pytest.raises(TypeError, match="status"):
         n.ConvergenceError("x", status="stiff")
+
+
+def test_one_model_registry_with_one_solver_signature():
+    # numerics.solve.MODELS: every model (full, cavitation, reduced, auto) is one entry whose
+    # solver takes (params, tol, *, method, start, settings, p_cav); an unknown name is
+    # refused with the registry's names
+    import inspect
+
+    for name, spec in n.MODELS.items():
+        assert spec.name == name
+        sig = inspect.signature(spec.solver).parameters
+        assert list(sig) == ["params", "tol", "method", "start", "settings", "p_cav"], name
+    assert n.MODELS["full"].model is not None and n.MODELS["cavitation"].p_cav
+    with pytest.raises(ValueError, match="full, cavitation, rigid, homogenised, dry, auto"):
+        n.solve(n.Params(1.0, 0.1), model="nope")
+    with pytest.raises(ValueError, match="method must be newton for model cavitation"):
+        n.solve(n.Params(1.0, 0.1), model="cavitation", method="bvp")

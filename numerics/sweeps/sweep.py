@@ -55,7 +55,7 @@ import numpy as np
 from ..errors import ConvergenceError
 from ..params import Params
 from ..settings import DEFAULT_SETTINGS, SolverSettings
-from ..solve import METHODS, MODELS, OWN_SOLVER_MODELS, TOL_RANGE, solve
+from ..solve import METHODS, MODELS, TOL_RANGE, solve
 from .store import SweepStore, point_key
 
 __all__ = ["Grid", "InlineExecutor", "SweepResult", "load_dataframe", "load_records", "sweep"]
@@ -333,7 +333,7 @@ def sweep(
         raise ValueError(f"along must be 'lam' or 'beta', got {along!r}")
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    models = [*MODELS, *OWN_SOLVER_MODELS]
+    models = [name for name, spec in MODELS.items() if not spec.reduced]
     if model not in models:
         raise ValueError(f"model must be one of {', '.join(models)}, got {model!r}")
     if not isinstance(settings, SolverSettings):
