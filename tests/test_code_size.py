@@ -26,10 +26,6 @@ LONG_FUNCTIONS = {
     ("numerics/discretisation/cavitation_rows.py", "residual_and_jacobian"): (
         "cavitation rows: the strategy helper splits it (issue 21 item 2)"
     ),
-    (
-        "numerics/solve.py",
-        "solve",
-    ): "the dispatch: the strategy helper's model registry replaces it",
     ("numerics/solvers/arclength.py", "arclength_continuation"): (
         "solvers: the strategy helper splits it with the shared strategy"
     ),
