@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from .crosscheck.bvp import solve_bvp_method
 from .crosscheck.shooting import solve_shooting
 from .models.full_sommerfeld import FULL_SOMMERFELD
+from .models.homogenised import HOMOGENISED
 from .models.model import Model
 from .params import Params
 from .reduced.auto import solve_auto
@@ -120,7 +121,9 @@ MODELS: dict[str, ModelSpec] = {
     "full": ModelSpec("full", _full, tuple(METHODS), model=FULL_SOMMERFELD),
     "cavitation": ModelSpec("cavitation", _cavitation, ("newton",), p_cav=True),
     "rigid": ModelSpec("rigid", _reduced(solve_rigid), reduced=True),
-    "homogenised": ModelSpec("homogenised", _reduced(solve_homogenised), reduced=True),
+    "homogenised": ModelSpec(
+        "homogenised", _reduced(solve_homogenised), reduced=True, model=HOMOGENISED
+    ),
     "dry": ModelSpec("dry", _reduced(solve_dry), reduced=True),
     "auto": ModelSpec("auto", _auto, reduced=True),
 }

@@ -1,5 +1,7 @@
 """Functions of one job, modules of one concept: no function in the package over
-MAX_FUNCTION_LINES lines, no module over MAX_MODULE_LINES lines.
+MAX_FUNCTION_LINES lines, no module over MAX_MODULE_LINES lines; and every module of
+``softlube.numerics`` named in its package's layer table (the package docstring), so that a
+reader of the table sees the whole folder.
 
 The package is what the wheel installs: the root ``__init__``/``__main__`` and the folders
 asymptotics, numerics, verification and cli. A function's length is its span in the source
@@ -12,7 +14,11 @@ the lists only shrink.
 from __future__ import annotations
 
 import ast
+import importlib
+import re
 from pathlib import Path
+
+import pytest
 
 import softlube
 
@@ -125,3 +131,29 @@ def test_no_module_over_the_limit():
     assert not new, f"modules over {MAX_MODULE_LINES} lines (split them): {_listing(rows)}"
     stale = sorted(k for k in LONG_MODULES if k not in modules)
     assert not stale, f"no longer over {MAX_MODULE_LINES} lines: remove from LONG_MODULES: {stale}"
+
+
+def _packages(root: Path):
+    yield root
+    yield from sorted(p.parent for p in root.rglob("__init__.py") if p.parent != root)
+
+
+def _listed(doc: str, name: str) -> bool:
+    """``name`` opens an unindented line of the table, alone or in a comma list (``a, b``;
+    ``folder/``); the descriptions below it are indented."""
+    item = r"[\w/]+"
+    pattern = rf"^(?:{item},\s*)*{re.escape(name)}/?(?:,|\s|$)"
+    return any(re.match(pattern, line) for line in doc.splitlines())
+
+
+@pytest.mark.parametrize(
+    "package",
+    [p.relative_to(ROOT).as_posix() for p in _packages(ROOT / "numerics")],
+)
+def test_every_module_is_in_its_package_layer_table(package):
+    folder = ROOT / package
+    doc = importlib.import_module("softlube." + package.replace("/", ".")).__doc__ or ""
+    names = [m.stem for m in folder.glob("*.py") if m.stem != "__init__"]
+    names += [d.name for d in folder.iterdir() if (d / "__init__.py").exists()]
+    missing = sorted(n for n in names if not _listed(doc, n))
+    assert not missing, f"softlube.{package.replace('/', '.')}'s docstring does not list {missing}"
