@@ -14,7 +14,6 @@ the lists only shrink.
 from __future__ import annotations
 
 import ast
-import importlib
 import re
 from pathlib import Path
 
@@ -152,7 +151,7 @@ def _listed(doc: str, name: str) -> bool:
 )
 def test_every_module_is_in_its_package_layer_table(package):
     folder = ROOT / package
-    doc = importlib.import_module("softlube." + package.replace("/", ".")).__doc__ or ""
+    doc = ast.get_docstring(ast.parse((folder / "__init__.py").read_text(encoding="utf-8"))) or ""
     names = [m.stem for m in folder.glob("*.py") if m.stem != "__init__"]
     names += [d.name for d in folder.iterdir() if (d / "__init__.py").exists()]
     missing = sorted(n for n in names if not _listed(doc, n))
