@@ -14,59 +14,57 @@ Subpackages
 numerics
     the equations of each model, the solvers, forces, dry contact, reference problems.
 asymptotics
-    SymPy derivations: exact constants and laws (imported lazily: SymPy is slow to import).
+    SymPy derivations: exact constants and laws.
 verification
-    checks of numerics against asymptotics, and the ``softlube`` command line.
+    checks of numerics against asymptotics, the paper's figures, the benchmarks.
+cli
+    the ``softlube`` command line.
 
 The names a user needs first are re-exported here: :class:`Params`, :func:`solve`,
 :class:`Solution`, :class:`ConvergenceError` (and its :class:`NonUniqueSolutionError`),
 :func:`dry_contact`, :class:`DryContact`, :func:`sweep` (resumable parameter sweeps,
 :mod:`softlube.numerics.sweeps.sweep`) and the module :mod:`physical` (SI units <-> lam, alpha,
 beta; :mod:`softlube.numerics.physical`).
+
+Every name is imported on first use (PEP 562), so ``import softlube`` and the command line's
+``--version`` and ``--help`` load neither numpy nor the solvers.
 """
 
 __version__ = "0.2.0"
 
-import importlib
-import sys
+# public name -> (submodule of this package, attribute or None for the submodule itself)
+_EXPORTS = {
+    "METHODS": ("numerics", "METHODS"),
+    "ConvergenceError": ("numerics", "ConvergenceError"),
+    "DryContact": ("numerics", "DryContact"),
+    "NonUniqueSolutionError": ("numerics", "NonUniqueSolutionError"),
+    "Params": ("numerics", "Params"),
+    "Solution": ("numerics", "Solution"),
+    "dry_contact": ("numerics", "dry_contact"),
+    "solve": ("numerics", "solve"),
+    "sweep": ("numerics.sweeps.sweep", "sweep"),
+    "physical": ("physical", None),
+    "asymptotics": ("asymptotics", None),
+    "cli": ("cli", None),
+    "numerics": ("numerics", None),
+    "verification": ("verification", None),
+}
 
-from .numerics import (
-    METHODS,
-    ConvergenceError,
-    DryContact,
-    NonUniqueSolutionError,
-    Params,
-    Solution,
-    dry_contact,
-    physical,
-    solve,
-)
-from .numerics.sweeps.sweep import sweep
-
-# ``import softlube.physical`` names the same module as ``softlube.numerics.physical``
-sys.modules.setdefault(f"{__name__}.physical", physical)
-
-_LAZY = ("asymptotics", "verification")
-
-__all__ = [
-    "METHODS",
-    "ConvergenceError",
-    "DryContact",
-    "NonUniqueSolutionError",
-    "Params",
-    "Solution",
-    "__version__",
-    "asymptotics",
-    "dry_contact",
-    "numerics",
-    "physical",
-    "solve",
-    "sweep",
-    "verification",
-]
+__all__ = ["__version__", *sorted(_EXPORTS)]
 
 
 def __getattr__(name: str):
-    if name in _LAZY:
-        return importlib.import_module(f".{name}", __name__)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from importlib import import_module
+
+    module, attr = _EXPORTS[name]
+    value = import_module(f".{module}", __name__)
+    if attr is not None:
+        value = getattr(value, attr)
+    globals()[name] = value  # the next access is a plain lookup
+    return value
+
+
+def __dir__():
+    return sorted({*__all__, *(k for k in globals() if k.startswith("__"))})

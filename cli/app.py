@@ -333,9 +333,10 @@ def _report_failure(a, exc) -> int:
 
 
 def _dispatch(argv: list[str]) -> int:
-    from ..numerics import ConvergenceError
-
     a = _build_parser().parse_args(_with_default_command(argv))
+    # after parsing: --help and --version end above without importing numpy or the solvers
+    from ..numerics.errors import ConvergenceError
+
     undo_logging = _configure_logging(a.verbose)
     try:
         return a._run(a)

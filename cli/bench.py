@@ -2,7 +2,7 @@
 
 Output: a table per scene and solver (tol, wall_s, error, converged) or, with ``--json``, ONE
 JSON object {"work_precision": [rows...], "ratios": [...], "files": [...], ...}; the files
-(JSON, CSV, PNG) are written to ``--out``.
+(JSON, CSV and the charts as PNG, PDF or SVG) are written to ``--out``.
 """
 
 from __future__ import annotations
@@ -11,7 +11,8 @@ import argparse
 import json
 import logging
 
-from .output import format_table
+from .output import add_figure_arguments, check_dpi, format_table
+from .progress import bar_enabled, progress_bar
 
 __all__ = ["DESCRIPTION", "add_arguments", "run"]
 
@@ -21,15 +22,16 @@ DESCRIPTION = """\
 Benchmarks of speed against accuracy. work-precision: each method (newton, bvp, shooting) and
 model (rigid, homogenised, dry, auto) on a small panel at tol 1e-3 ... 1e-11: wall time
 against the TRUE error (max relative over c, h*, mu, against the tightest solve of the best
-independent method), a PNG chart per scene, a JSON/CSV table and the speed ratios at equal
-accuracy from the same run. scaling: time per Newton step and per solve against N, and N
+independent method), a chart per scene (--format png|pdf|svg), a JSON/CSV table and the
+speed ratios at equal accuracy from the same run. scaling: time per Newton step and per solve against N, and N
 against 1/alpha and 1/lam. stability: over a (lam, beta) grid at a few alpha, which method
 converges and how it fails. The full suites take from minutes (work-precision, scaling) to
-about an hour (stability) on a shared 2-core machine; --quick is a short version."""
+about an hour (stability) on a shared 2-core machine; --quick is a short version. A progress
+bar shows on stderr in a terminal (not with --json)."""
 
 
 def add_arguments(ap) -> None:
-    from ..verification.bench.suite import SUITES
+    from .names import BENCH_SUITES as SUITES
 
     ap.add_argument(
         "--quick",
@@ -48,7 +50,7 @@ def add_arguments(ap) -> None:
         "--out",
         metavar="DIR",
         default="bench-results",
-        help="directory for the JSON, CSV and PNG files (created if missing)",
+        help="directory for the JSON, CSV and chart files (created if missing)",
     )
     ap.add_argument(
         "--json",
@@ -56,6 +58,7 @@ def add_arguments(ap) -> None:
         help="print ONE JSON object (per scene and solver: tol, wall_s, error, "
         "converged; the ratios; the files written) instead of tables",
     )
+    add_figure_arguments(ap, dpi=110)
 
 
 def _files(res):
@@ -67,12 +70,23 @@ def _files(res):
 
 
 def run(a) -> int:
-    from ..verification.bench.suite import SUITES, _clean, run_bench
+    from ..verification.bench.suite import SUITES, _clean, planned_steps, run_bench
 
     suites = a.suite or ["work-precision"]
     if "all" in suites:
         suites = list(SUITES)
-    res = run_bench(a.out, suites, quick=a.quick, smoke=a.smoke, log=log.info)
+    dpi = check_dpi(a.dpi)
+    total = planned_steps(suites, quick=a.quick, smoke=a.smoke)
+    with progress_bar("bench", total, enabled=bar_enabled(a)) as bar:
+
+        def step(message):
+            log.info(message)
+            bar.set_postfix_str(message.split(":")[0])
+            bar.update(1)
+
+        res = run_bench(
+            a.out, suites, quick=a.quick, smoke=a.smoke, log=step, fmt=a.format, dpi=dpi
+        )
     wp = res.get("work-precision")
     keys = ("scene", "solver", "tol", "wall_s", "error", "converged")
     if a.json:

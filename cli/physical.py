@@ -15,7 +15,23 @@ import json
 import sys
 import warnings
 
-from .output import json_line
+from .output import MEANINGS, format_table, json_line, plot_target
+from .profile import check_profile_path, write_profile
+from .progress import bar_enabled
+
+#: the SI rows of ``solve --physical`` and what they are
+SI_MEANINGS = {
+    "friction_coefficient": "friction coefficient F/L = (ell/2R) mu",
+    "mu": "the same, rescaled: mu 2R/ell (the toolkit's mu)",
+    "friction_force_N_per_m": "friction force per unit length [N/m]",
+    "min_film_thickness_m": "minimum film thickness [m]",
+    "central_film_thickness_m": "film thickness at x = 0 [m]",
+    "flux_film_thickness_m": "film thickness where p' = 0, h* [m]",
+    "penetration_depth_m": "penetration depth c [m] (< 0: the cylinder floats)",
+    "contact_half_length_m": "smooth dry contact half-length ell [m]",
+    "peak_pressure_Pa": "peak pressure [Pa]",
+    "pressure_scale_Pa": "pressure scale 3L/(4 ell) [Pa]",
+}
 
 __all__ = ["add_arguments", "run", "with_physical"]
 
@@ -118,13 +134,19 @@ def _run_one(a, contact) -> int:
     for m in issues:
         print(f"softlube: warning: {m}", file=sys.stderr)
     params = contact.params(warn=False)
+    profile = check_profile_path(a.profile) if getattr(a, "profile", None) else None
+    plot = plot_target(a)
     sol = solve(params, tol=a.tol, method=a.method)
-    if getattr(a, "profile", None):
-        from .. import __version__
-        from .output import check_profile_path, write_profile
-
-        write_profile(check_profile_path(a.profile), sol, version=__version__)
     scales = contact.scales()
+    if profile is not None:
+        from .. import __version__
+
+        extra = {"contact": contact.to_dict(), "scales": scales.to_dict()}
+        write_profile(profile, sol, version=__version__, scales=scales, extra=extra)
+    if plot is not None:
+        from .plots import write_solution_plot
+
+        write_solution_plot(sol, plot, scales=scales)
     dim = dimensional(sol, scales)
     d = {
         **sol.to_dict(),
@@ -140,13 +162,13 @@ def _run_one(a, contact) -> int:
             ("lam", params.lam),
             ("alpha", params.alpha),
             ("beta", params.beta),
-            ("mu 2R/ell", sol.mu),
-            *dim.to_dict().items(),
+            ("friction_coefficient", dim.friction_coefficient),
+            ("mu", sol.mu),
+            *((k, v) for k, v in dim.to_dict().items() if k != "friction_coefficient"),
             ("pressure_scale_Pa", scales.pressure),
             ("error_estimate", sol.error_estimate),
         ]
-        w = max(len(k) for k, _ in rows)
-        print("\n".join(f"{k:<{w}}  {v:.6g}" for k, v in rows))
+        print(format_table(rows, {**MEANINGS, **SI_MEANINGS}))
     return 0
 
 
@@ -154,6 +176,9 @@ def _run_stribeck(a, contacts) -> int:
     from ..numerics.physical import dimensional, dimensional_from_scalars
     from ..numerics.sweeps.sweep import sweep
 
+    plot = plot_target(a)
+    if getattr(a, "profile", None):
+        raise ValueError("--profile is for one speed (--speed), not --speeds")
     issues = sorted({m for c in contacts for m in _issues(c)})
     for m in issues:
         print(f"softlube: warning: {m}", file=sys.stderr)
@@ -165,7 +190,7 @@ def _run_stribeck(a, contacts) -> int:
         method=a.method,
         workers=1,
         keep_solutions=True,
-        progress=False,
+        progress=None if bar_enabled(a) else False,  # the sweep's bar, in a terminal only
     )
     scales = contacts[0].scales()
     out = []
@@ -181,6 +206,10 @@ def _run_stribeck(a, contacts) -> int:
         else:
             row["error"] = rec["error"]["message"]
         out.append(row)
+    if plot is not None:
+        from .plots import write_stribeck_plot
+
+        write_stribeck_plot(out, plot)
     if a.json:
         print(
             json.dumps(
@@ -197,11 +226,16 @@ def _run_stribeck(a, contacts) -> int:
             "speed_m_per_s",
             "lam",
             "friction_coefficient",
+            "mu",
             "friction_force_N_per_m",
             "min_film_thickness_m",
             "flux_film_thickness_m",
         )
-        print("  ".join(f"{k:>22}" for k in keys))
+        heads = {"friction_coefficient": "friction_coeff_F/L", "mu": "mu_2R/ell"}
+        print("  ".join(f"{heads.get(k, k):>22}" for k in keys))
         for row in out:
             print("  ".join(f"{row.get(k, float('nan')):>22.6g}" for k in keys))
+        for row in out:
+            if row["status"] != "ok":
+                print(f"failed at {row['speed_m_per_s']:.6g} m/s: {row.get('error', '')}")
     return 3 if r.failed else 0

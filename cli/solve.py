@@ -3,7 +3,7 @@
 Solves p' = lam (h - h*)/h^3, h = p + x^2 + (beta/2) cos(pi x/alpha + phase) - c,
 p(+-inf) = 0, int p dx = 4/3 with :func:`softlube.solve`, and prints c, h*, mu (the rescaled
 friction coefficient mu 2R/ell), the load and the diagnostics, as a table or one JSON object;
-``--profile FILE`` also writes x, p, h and the cumulative drag and lift (see ``cli_output``).
+``--profile FILE`` also writes x, p, h and the cumulative drag and lift (see :mod:`softlube.cli.profile`).
 Failures are raised (ValueError, ConvergenceError) and mapped to exit codes by ``cli.main``.
 """
 
@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import logging
 
-from .output import PROFILE_FORMATS, check_profile_path, format_table, json_line, write_profile
+from .names import METHODS, MODELS
+from .output import add_figure_arguments, format_table, json_line, plot_target
+from .profile import PROFILE_FORMATS, check_profile_path, write_profile
 
 __all__ = ["DEFAULTS", "add_arguments", "run"]
 
@@ -35,8 +37,6 @@ paper's profile case lam=0.5, alpha=0.1, beta=1."""
 
 
 def add_arguments(ap) -> None:
-    from ..numerics import METHODS
-
     ap.add_argument(
         "--lam",
         type=float,
@@ -74,12 +74,10 @@ def add_arguments(ap) -> None:
         "bvp: scipy solve_bvp, an independent cross-check; shooting: the "
         "paper's RK45 shooting, a (slow) baseline",
     )
-    from ..numerics.solve import MODELS, OWN_SOLVER_MODELS, REDUCED_MODELS
-
     ap.add_argument(
         "--model",
         default="full",
-        choices=[*MODELS, *OWN_SOLVER_MODELS, *REDUCED_MODELS, "auto"],
+        choices=MODELS,
         help="full: Reynolds + Winkler + load (full Sommerfeld, the paper's "
         "model); cavitation: mass-conserving Elrod-Adams cavitation at "
         "--p-cav (smooth cylinders only so far); rigid (lam >= 13.7), "
@@ -115,10 +113,18 @@ def add_arguments(ap) -> None:
         metavar="FILE",
         default=None,
         help="also write x, p, h, cumulative drag and cumulative lift at the "
-        f"nodes; the format is chosen by the extension: "
-        f"{' (CSV with a header) or '.join(PROFILE_FORMATS)} (numpy arrays "
-        "x, p, h, cumulative_drag, cumulative_lift + metadata)",
+        f"nodes (SI units under --physical); the format is chosen by the extension: "
+        f"{' (plain CSV; metadata in FILE.csv.json) or '.join(PROFILE_FORMATS)} (numpy "
+        "arrays + metadata)",
     )
+    ap.add_argument(
+        "--plot",
+        metavar="FILE",
+        default=None,
+        help="also draw the film, the pressure and the cumulative drag and lift to FILE "
+        "(.png, .pdf or .svg; SI units under --physical; needs matplotlib)",
+    )
+    add_figure_arguments(ap, per_file=True)
 
 
 TABLE_KEYS = (
@@ -147,6 +153,7 @@ def run(a) -> int:
     from .. import numerics as n
 
     profile = check_profile_path(a.profile) if a.profile is not None else None
+    plot = plot_target(a)
     params = n.Params(a.lam, a.alpha, a.beta, a.phase)
     log.info(
         "solving lam=%g alpha=%g beta=%g phase=%g (method %s, tol %g)",
@@ -161,11 +168,6 @@ def run(a) -> int:
     if a.p_cav != 0.0:
         extra["p_cav"] = a.p_cav
     sol = n.solve(params, tol=a.tol, method=a.method, **extra)
-    if profile is not None and sol.cumulative_drag_values is None:
-        raise ValueError(
-            f"--profile: model {sol.model!r} gives no cumulative drag and lift "
-            "profile; use --model full"
-        )
     log.info(
         "solved in %.2f s: %d nodes, %d Newton iterations, error estimate %.2e",
         sol.wall_s,
@@ -176,6 +178,11 @@ def run(a) -> int:
     if profile is not None:
         write_profile(profile, sol, version=__version__)
         log.info("profile (%d nodes) written to %s", sol.x.size, profile)
+    if plot is not None:
+        from .plots import write_solution_plot
+
+        write_solution_plot(sol, plot)
+        log.info("plot written to %s", plot.path)
     d = sol.to_dict()
     if a.json:
         print(json_line(d))

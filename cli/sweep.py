@@ -18,7 +18,8 @@ import json
 import math
 import sys
 
-import numpy as np
+from .names import METHODS
+from .output import add_figure_arguments, plot_target
 
 __all__ = ["DESCRIPTION", "HELP", "add_arguments", "parse_spec", "run"]
 
@@ -49,6 +50,8 @@ TABLE_KEYS = (
 
 def parse_spec(text: str, name: str) -> tuple[float, ...]:
     """Values of a SPEC (see the module docstring); ValueError naming ``name`` otherwise."""
+    import numpy as np
+
     s = str(text).strip()
     usage = f"{name} must be a value, a list a,b,c, or start:stop:num[log], got {text!r}"
     try:
@@ -78,8 +81,6 @@ def parse_spec(text: str, name: str) -> tuple[float, ...]:
 
 
 def add_arguments(ap) -> None:
-    from ..numerics import METHODS
-
     ap.add_argument(
         "--lam",
         default=DEFAULTS["lam"],
@@ -139,7 +140,20 @@ def add_arguments(ap) -> None:
     ap.add_argument(
         "--retry-failed", action="store_true", help="recompute points recorded as failed"
     )
-    ap.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    ap.add_argument(
+        "--no-progress",
+        action="store_true",
+        help="no progress bar on stderr (there is none under --json or when stderr is not "
+        "a terminal either)",
+    )
+    ap.add_argument(
+        "--plot",
+        metavar="FILE",
+        default=None,
+        help="also draw mu against the --along parameter (log axes for lam), one line per "
+        "value of the others, to FILE (.png, .pdf or .svg; needs matplotlib)",
+    )
+    add_figure_arguments(ap, per_file=True)
     ap.add_argument(
         "--json",
         action="store_true",
@@ -163,6 +177,7 @@ def run(a) -> int:
     grid = {k: parse_spec(getattr(a, k), f"--{k}") for k in ("lam", "alpha", "beta", "phase")}
     if a.workers is not None and a.workers < 1:
         raise ValueError(f"--workers must be an integer >= 1, got {a.workers}")
+    plot = plot_target(a)
     r = sweep(
         grid,
         store=a.out,
@@ -170,10 +185,14 @@ def run(a) -> int:
         method=a.method,
         along=a.along,
         workers=a.workers,
-        progress=False if a.no_progress else None,
+        progress=False if (a.no_progress or a.json) else None,
         retry_failed=a.retry_failed,
     )
     rows = r.rows()
+    if plot is not None:
+        from .plots import write_sweep_plot
+
+        write_sweep_plot(rows, plot, x=a.along)
     if a.json:
         print(
             json.dumps(
@@ -190,6 +209,10 @@ def run(a) -> int:
         )
     else:
         print(format_rows(rows))
+        for row in rows:
+            if row["status"] != "ok":
+                where = ", ".join(f"{k}={row[k]:g}" for k in ("lam", "alpha", "beta", "phase"))
+                print(f"failed at {where}: {row.get('error', '')}")
         print(
             f"{len(rows)} points in {a.out}: {r.computed} computed, {r.reused} reused, "
             f"{r.failed} failed ({r.wall_s:.1f} s)"

@@ -81,17 +81,56 @@ class Solution:
     path: SolvePath | None = field(repr=False, compare=False, default=None)
     notes: tuple = field(compare=False, default=())
 
-    def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray]:
-        """(x, D(x)) at the nodes, D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds: the
-        drag accumulated on the cylinder (cylinder-form traction, left far-field tail
-        included). D(+inf) = drag; the right tail beyond the last node, O(lam/X), is not in
-        the array."""
-        return self.x, self.cumulative_drag_values
+    def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray | None]:
+        """(x, D(x)): the drag accumulated on the cylinder from -inf to x,
 
-    def cumulative_lift(self) -> tuple[np.ndarray, np.ndarray]:
-        """(x, L(x)) at the nodes, L(x) = int_{-inf}^x p ds (left tail included);
-        L(+inf) = load = 4/3, the right tail beyond the last node not being in the array."""
-        return self.x, self.cumulative_lift_values
+            D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds       (cylinder form),
+
+        at the nodes and then at x = +inf, where D(+inf) = drag_shear + drag_pressure, the
+        total with both far-field tails (the right tail beyond the last node is O(lam/X), 0.35%
+        of the drag at the paper's profile case). The total equals ``drag`` (the wall form,
+        under the error estimate) to the momentum-balance miss described in
+        :mod:`softlube.numerics.discretisation.forces` (1e-7 relative at tol 1e-8 on the
+        paper panel). Arrays of n + 1 values; D is None for a model without a profile."""
+        x = np.append(self.x, np.inf)
+        if self.cumulative_drag_values is None:
+            return x, None
+        total = self.drag_shear + self.drag_pressure
+        return x, np.append(self.cumulative_drag_values, total)
+
+    def cumulative_lift(self) -> tuple[np.ndarray, np.ndarray | None]:
+        """(x, L(x)): L(x) = int_{-inf}^x p ds at the nodes and then at x = +inf, where
+        L(+inf) = load (4/3, both far-field tails included). Arrays of n + 1 values; L is
+        None for a model without a profile."""
+        x = np.append(self.x, np.inf)
+        if self.cumulative_lift_values is None:
+            return x, None
+        return x, np.append(self.cumulative_lift_values, self.load)
+
+    def plot(self, ax=None, *, what=("film", "pressure", "forces"), scales=None, xlim=None):
+        """Draw the film h(x), the pressure p(x) and the cumulative drag and lift, one panel
+        each (``what`` picks and orders them), and return the Axes.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, sequence of Axes, or None
+            Where to draw: one Axes per entry of ``what``; None makes a new figure (through
+            pyplot, so that it shows in a notebook; nothing is shown otherwise).
+        what : sequence of {"film", "pressure", "forces"}
+        scales : softlube.physical.Scales or None
+            Draw in SI units (x and h in m, p in Pa, forces in N/m) at these scales
+            (``Contact.scales()``); None draws the dimensionless variables.
+        xlim : (float, float) or None
+            The x range (in the units drawn); None: the contact region, where |p| exceeds
+            1% of its peak, widened by a third on each side.
+
+        Returns
+        -------
+        The Axes (one) or a numpy array of Axes (several), in the order of ``what``.
+        """
+        from .plotting import plot_solution
+
+        return plot_solution(self, ax, what=what, scales=scales, xlim=xlim)
 
     def to_dict(self) -> dict:
         """JSON-serialisable scalars (parameters, model, method, results, diagnostics)."""

@@ -86,9 +86,12 @@ def test_solve_json_fields(capsys):
 def test_default_command_solves_the_profile_case(capsys):
     r = run_main(capsys)
     assert r.returncode == 0, r.stderr
-    rows = dict(line.split(None, 1) for line in r.stdout.strip().splitlines())
-    assert float(rows["lam"]) == 0.5 and float(rows["alpha"]) == 0.1 and float(rows["beta"]) == 1.0
-    assert float(rows["mu"]) > 0
+    # one row per quantity: name, value, what it is (and its unit)
+    rows = {ln.split()[0]: ln.split(None, 2)[1:] for ln in r.stdout.strip().splitlines()}
+    assert float(rows["lam"][0]) == 0.5 and float(rows["alpha"][0]) == 0.1
+    assert float(rows["beta"][0]) == 1.0 and float(rows["mu"][0]) > 0
+    assert "mu 2R/ell" in rows["mu"][1] and "ell^2/(2R)" in rows["c"][1]
+    assert "not under the error estimate" in rows["drag_shear"][1]
 
 
 def test_dry_json(capsys):
@@ -222,7 +225,7 @@ def test_default_command_takes_solve_options(capsys):
         k: explicit[k] for k in ("c", "h_star", "mu")
     }
     assert cli.main(["--lam", "2"]) == 0
-    rows = dict(line.split(None, 1) for line in capsys.readouterr().out.strip().splitlines())
+    rows = {ln.split()[0]: ln.split()[1] for ln in capsys.readouterr().out.strip().splitlines()}
     assert float(rows["lam"]) == 2.0 and float(rows["beta"]) == 1.0
 
 
@@ -292,7 +295,7 @@ def test_verbosity_levels(capsys):
 def _read_profile(path):
     if path.suffix == ".csv":
         d = np.genfromtxt(path, delimiter=",", names=True)
-        meta = json.loads(path.read_text().splitlines()[2].split(": ", 1)[1])
+        meta = json.loads(path.with_name(path.name + ".json").read_text())
         return {k: d[k] for k in d.dtype.names}, meta
     z = np.load(path)
     meta = {k: z[k].item() for k in ("model", "method", "c", "h_star", "mu", "version")}
@@ -336,8 +339,8 @@ def test_profile_round_trip_is_lossless(ext, tmp_path, monkeypatch, capsys):
         "x": s.x,
         "p": s.p,
         "h": s.h,
-        "cumulative_drag": s.cumulative_drag()[1],
-        "cumulative_lift": s.cumulative_lift()[1],
+        "cumulative_drag": s.cumulative_drag()[1][:-1],  # the nodes; [-1] is x = +inf
+        "cumulative_lift": s.cumulative_lift()[1][:-1],
     }
     assert set(cols) == set(lib)
     for k in lib:  # %.17g and npz both round-trip every double exactly
@@ -379,8 +382,8 @@ def test_profile_from_the_command_line(ext, tmp_path, capsys):
         ("x", s.x),
         ("p", s.p),
         ("h", s.h),
-        ("cumulative_drag", s.cumulative_drag()[1]),
-        ("cumulative_lift", s.cumulative_lift()[1]),
+        ("cumulative_drag", s.cumulative_drag()[1][:-1]),
+        ("cumulative_lift", s.cumulative_lift()[1][:-1]),
     ):
         np.testing.assert_allclose(cols[k], v, rtol=1e-12, atol=0, err_msg=k)
     # the file is self-consistent: the film law h = p + x^2 + (beta/2) cos(pi x/alpha + phase) - c

@@ -142,10 +142,10 @@ def violations(source: str, module: str, is_package: bool = False) -> list[str]:
 
 def package_modules() -> dict[str, tuple[Path, bool]]:
     """Every module of the package: dotted name -> (file, is_package)."""
-    mods = {
-        "softlube": (ROOT / "__init__.py", True),
-        "softlube.__main__": (ROOT / "__main__.py", False),
-    }
+    mods = {"softlube": (ROOT / "__init__.py", True)}
+    for path in sorted(ROOT.glob("*.py")):  # the root's own modules (__main__, physical)
+        if path.name != "__init__.py":
+            mods[f"softlube.{path.stem}"] = (path, False)
     for sub in SUBPACKAGES:
         for path in source_files(ROOT / sub):
             rel = path.relative_to(ROOT).with_suffix("").parts

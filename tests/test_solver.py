@@ -133,8 +133,8 @@ def test_newton_agrees_with_bvp(panel_solutions, key):
     # set from c on each method's own mesh), the integrand there is ~lam/X^2, so the gap is
     # negligible; the cylinder-form parts are not error-controlled, hence 2e-7 (as above)
     assert a.x[-1] == pytest.approx(b.x[-1], rel=1e-6)
-    assert abs(a.cumulative_drag()[1][-1] - b.cumulative_drag()[1][-1]) < 2e-7 * a.drag
-    assert abs(a.cumulative_lift()[1][-1] - b.cumulative_lift()[1][-1]) < 1e-8
+    assert abs(a.cumulative_drag()[1][-2] - b.cumulative_drag()[1][-2]) < 2e-7 * a.drag
+    assert abs(a.cumulative_lift()[1][-2] - b.cumulative_lift()[1][-2]) < 1e-8
 
 
 def test_small_lam_approaches_dry_contact():
@@ -260,13 +260,20 @@ def test_cumulative_forces_end_on_the_totals(panel_solutions):
     from softlube.numerics.models.far_field import load_tail, pressure_drag_tail, shear_tail
 
     s = panel_solutions["profile"]
-    x, D = s.cumulative_drag()
-    x, L = s.cumulative_lift()
+    xe, De = s.cumulative_drag()
+    _, Le = s.cumulative_lift()
+    # the last entry is x = +inf with the totals (both far-field tails), the others the nodes
+    assert xe[-1] == np.inf and np.array_equal(xe[:-1], s.x)
+    assert De.shape == Le.shape == xe.shape
+    x, D, L = xe[:-1], De[:-1], Le[:-1]
     right = shear_tail(None, x[-1], s.c, s.h_star, s.params) + pressure_drag_tail(
         None, x[-1], s.c, s.h_star, s.params
     )
     assert abs(D[-1] + right - s.drag) < 2e-7 * s.drag  # cylinder vs wall form, as above
     assert abs(L[-1] + load_tail(None, x[-1], s.c, s.h_star, s.params)[0] - 4 / 3) < 1e-10
+    # ... so the arrays end on the totals: the drag (to the same cylinder/wall miss) and 4/3
+    assert abs(De[-1] - s.drag) < 2e-7 * s.drag
+    assert abs(De[-1] - (D[-1] + right)) < 1e-13 * s.drag and Le[-1] == s.load
     # the lift accumulates monotonically over the inlet side, where p > 0
     inlet = x < -1.2
     assert np.all(np.diff(L[inlet]) >= -1e-14)

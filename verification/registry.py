@@ -95,8 +95,12 @@ def run(
     group: str = "full",
     only: list[str] | None = None,
     progress: Callable[[str], None] | None = None,
+    done: Callable[[int, int, CheckRecord], None] | None = None,
 ) -> list[CheckRecord]:
-    """Run the checks of ``group`` (or just the names in ``only``); return the records."""
+    """Run the checks of ``group`` (or just the names in ``only``); return the records.
+
+    ``progress(message)`` is called before and after each check; ``done(i, n, record)``
+    after the i-th of n checks (e.g. to advance a progress bar)."""
     table = checks_of("full" if only else group)
     if only:
         unknown = [n for n in only if n not in table]
@@ -113,5 +117,7 @@ def run(
                 f"[{i}/{len(table)}] {name}: {'pass' if rec.passed else 'FAIL'} "
                 f"({rec.wall_s:.1f} s)"
             )
+        if done:
+            done(i, len(table), rec)
         out.append(rec)
     return out

@@ -1,6 +1,6 @@
-"""Output of a verification run: the stdout table, the Markdown report, the JSON and one PNG
-per fit found in the records' evidence (matplotlib, Agg backend, imported only here and only
-when figures are asked for)."""
+"""Output of a verification run: the stdout table, the Markdown report, the JSON and one
+figure per fit found in the records' evidence (:mod:`softlube.verification.fit_plots`;
+matplotlib, imported only when figures are asked for)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,10 @@ import json
 import os
 from pathlib import Path
 
+from .fit_plots import fit_figure, status_text
 from .records import CheckRecord, jsonable
 
-__all__ = ["find_fits", "plot_fit", "table", "write_report"]
+__all__ = ["find_fits", "table", "write_report"]
 
 
 def _fmt(v) -> str:
@@ -22,8 +23,7 @@ def _fmt(v) -> str:
 
 
 def _status(r: CheckRecord) -> str:
-    s = "pass" if r.passed else "FAIL"
-    return f"{s} ({r.verdict})" if r.verdict else s
+    return status_text(r)
 
 
 def table(records: list[CheckRecord], markdown: bool = False) -> str:
@@ -68,83 +68,46 @@ def find_fits(evidence, path: str = "") -> list[tuple[str, dict]]:
     return out
 
 
-def _pyplot():
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)[:120]
+
+
+def _require_matplotlib():
     try:
-        import matplotlib
+        import matplotlib  # noqa: F401
     except ImportError as exc:
         raise RuntimeError(
             "figures need matplotlib: pip install 'softlube[plots]' "
             "(or pip install matplotlib); the table and JSON need nothing"
         ) from exc
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
-def plot_fit(fit: dict, title: str = "", ax=None):
-    """Points and fitted curve of one fit dict (a SlopeFit or SeriesFit ``to_dict``)."""
-    import numpy as np
-
-    plt = _pyplot()
-    if ax is None:
-        _, ax = plt.subplots(figsize=(5.0, 3.6))
-    x, y = np.asarray(fit["x"], float), np.asarray(fit["y"], float)
-    xs = np.linspace(x.min(), x.max(), 200)
-    if "slope" in fit:
-        if fit["log_x"]:
-            xs = np.geomspace(x.min(), x.max(), 200)
-        u = np.log(xs) if fit["log_x"] else xs
-        v = fit["intercept"] + fit["slope"] * u
-        ys = np.exp(v) if fit["log_y"] else v
-        label = f"slope {fit['slope']:.6g} ± {fit['stderr']:.2g}"
-        ax.set_xscale("log" if fit["log_x"] else "linear")
-        ax.set_yscale("log" if fit["log_y"] else "linear")
-    else:
-        if x.min() > 0 and x.max() > 100 * x.min():
-            xs = np.geomspace(x.min(), x.max(), 200)
-            ax.set_xscale("log")
-        ys = sum(c * xs**q for c, q in zip(fit["coef"], fit["exponents"], strict=True))
-        terms = " + ".join(
-            f"{c:.5g} x^{q:g}" for c, q in zip(fit["coef"], fit["exponents"], strict=True)
-        )
-        label = terms if len(terms) < 60 else terms[:57] + "..."
-    ax.plot(x, y, "o", label="measured")
-    ax.plot(xs, ys, "-", label=label)
-    if ax.get_xscale() == "log":  # a window near a decade labels minor ticks: 2 and 5 only
-        from matplotlib.ticker import LogLocator
-
-        ax.xaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
-    ax.set_xlabel(fit.get("x_label", "x"))
-    ax.set_ylabel(fit.get("y_label", "y"))
-    ax.set_title(title, fontsize=8)
-    ax.legend(fontsize=7)
-    return ax
+def write_figures(records: list[CheckRecord], out: Path, fmt: str = "png", dpi: float = 150):
+    """One figure per fit of every record, ``NAME--PATH.fmt`` in ``out``: {name: [files]}."""
+    _require_matplotlib()
+    files: dict[str, list[str]] = {}
+    for r in records:
+        fits = find_fits(r.evidence)
+        for path, fit in fits:
+            fig = fit_figure(fit, r, path, fits)
+            fn = f"{_safe(r.name)}--{_safe(path)}.{fmt}"
+            fig.savefig(out / fn, format=fmt, dpi=dpi)
+            files.setdefault(r.name, []).append(fn)
+    return files
 
 
-def _safe(name: str) -> str:
-    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)[:120]
-
-
-def write_report(records: list[CheckRecord], out_dir, figures: bool = True) -> dict:
-    """Write report.md, records.json and (figures=True) one PNG per fit into ``out_dir``."""
+def write_report(
+    records: list[CheckRecord], out_dir, figures: bool = True, fmt: str = "png", dpi: float = 150
+) -> dict:
+    """Write report.md, records.json and (figures=True) one figure per fit into ``out_dir``
+    (``fmt``: png, pdf or svg; ``dpi`` for png)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     data = [r.to_dict() for r in records]
     tmp = out / f".records.json.tmp{os.getpid()}"
     tmp.write_text(json.dumps(jsonable(data), indent=1))
     os.replace(tmp, out / "records.json")
-    pngs: dict[str, list[str]] = {}
-    if figures:
-        plt = _pyplot()
-        for r in records:
-            for path, fit in find_fits(r.evidence):
-                ax = plot_fit(fit, title=f"{r.name}: {path}")
-                fn = f"{_safe(r.name)}--{_safe(path)}.png"
-                ax.figure.tight_layout()
-                ax.figure.savefig(out / fn, dpi=110)
-                plt.close(ax.figure)
-                pngs.setdefault(r.name, []).append(fn)
+    pngs = write_figures(records, out, fmt, dpi) if figures else {}
     lines = ["# softlube verification report", "", table(records, markdown=True), ""]
     for r in records:
         lines += [

@@ -25,9 +25,12 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from .compile_notice import install as _install_compile_notice
+
 __all__ = ["hs_jacobian", "hs_rows", "pairwise_sum", "tridiagonal_solve"]
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+_install_compile_notice(__name__)  # one line on stderr before the first (uncached) compile
 
 
 @numba.njit(**_JIT)

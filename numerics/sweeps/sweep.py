@@ -122,6 +122,19 @@ class SweepResult:
         """The rows as a pandas DataFrame (requires pandas)."""
         return _dataframe(self.rows())
 
+    def plot(self, ax=None, *, x: str | None = None, y: str = "mu"):
+        """``y`` (a result scalar: mu, c, h_star, h_min, ...) against ``x`` (default: the
+        first of lam, alpha, beta, phase that varies) with one line per value of
+        the other parameters (:func:`softlube.numerics.plotting.plot_sweep`: log axes for
+        lam and for a positive y spanning more than a decade, failed points marked).
+        Returns the matplotlib Axes; ``ax=None`` makes a new figure."""
+        from ..plotting import plot_sweep
+
+        rows = self.rows()
+        if x is None:
+            x = next((k for k in _AXES if len({r[k] for r in rows}) > 1), "lam")
+        return plot_sweep(rows, ax, x=x, y=y)
+
 
 def _flatten(rec: dict) -> dict:
     row = {

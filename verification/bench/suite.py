@@ -31,7 +31,7 @@ import time
 from ...numerics import Params
 from . import scaling, stability_map, work_precision
 
-__all__ = ["SUITES", "run_bench"]
+__all__ = ["SUITES", "planned_steps", "run_bench"]
 
 SUITES = ("work-precision", "scaling", "stability")
 _WP_KEYS = (
@@ -107,19 +107,44 @@ def _pyplot():
     return plt
 
 
-def _work_precision(out_dir, quick, smoke, log):
+def _wp_plan(quick, smoke):
+    """(panel, tols, solvers) of the work-precision suite."""
     if smoke:
-        panel = {"smooth_fast": Params(100.0, 0.1, 0.0)}
-        tols, solvers = (1e-3,), ("newton", "rigid", "auto")
-    elif quick:
-        panel, tols = work_precision.QUICK_PANEL, work_precision.QUICK_TOLS
+        return {"smooth_fast": Params(100.0, 0.1, 0.0)}, (1e-3,), ("newton", "rigid", "auto")
+    if quick:
         solvers = ("newton", "bvp", "shooting", "rigid", "homogenised", "auto")
-    else:
-        panel, tols, solvers = (
-            work_precision.PANEL,
-            work_precision.TOLS,
-            tuple(work_precision.SOLVERS),
-        )
+        return work_precision.QUICK_PANEL, work_precision.QUICK_TOLS, solvers
+    return work_precision.PANEL, work_precision.TOLS, tuple(work_precision.SOLVERS)
+
+
+def _sm_grid(quick, smoke):
+    if smoke:
+        return {"lam": (100.0,), "beta": (0.0,), "alpha": (0.5,)}
+    return stability_map.QUICK_GRID if quick else stability_map.GRID
+
+
+def planned_steps(suites, *, quick: bool = False, smoke: bool = False) -> int:
+    """How many times :func:`run_bench` calls ``log``: once per work-precision scene, per
+    stability grid point and for the scaling suite (a progress bar's total)."""
+    n = 0
+    if "work-precision" in suites:
+        n += len(_wp_plan(quick, smoke)[0])
+    if "scaling" in suites:
+        n += 1
+    if "stability" in suites:
+        g = _sm_grid(quick, smoke)
+        n += len(g["lam"]) * len(g["beta"]) * len(g["alpha"])
+    return n
+
+
+def _save_chart(fig, out_dir, name, fmt, dpi):
+    path = os.path.join(out_dir, f"{name}.{fmt}")
+    fig.savefig(path, format=fmt, dpi=dpi)
+    return path
+
+
+def _work_precision(out_dir, quick, smoke, log, fmt="png", dpi=110):
+    panel, tols, solvers = _wp_plan(quick, smoke)
     csv_path = os.path.join(out_dir, "work_precision.csv")
 
     def scene_done(scene, rows):  # the CSV holds every finished scene (an interrupt keeps them)
@@ -135,22 +160,14 @@ def _work_precision(out_dir, quick, smoke, log):
             fig, ax = plt.subplots(figsize=(6.4, 4.6))
             work_precision.plot_scene(res["rows"], scene, ax=ax)
             fig.tight_layout()
-            path = os.path.join(out_dir, f"work_precision_{scene}.png")
-            fig.savefig(path, dpi=110)
+            charts.append(_save_chart(fig, out_dir, f"work_precision_{scene}", fmt, dpi))
             plt.close(fig)
-            charts.append(path)
     res["charts"] = charts
     return res
 
 
-def _stability(out_dir, quick, smoke, log):
-    grid = (
-        {"lam": (100.0,), "beta": (0.0,), "alpha": (0.5,)}
-        if smoke
-        else stability_map.QUICK_GRID
-        if quick
-        else stability_map.GRID
-    )
+def _stability(out_dir, quick, smoke, log, fmt="png", dpi=110):
+    grid = _sm_grid(quick, smoke)
     csv_path = os.path.join(out_dir, "stability_map.csv")
 
     def point_done(p, rows):  # the CSV holds every finished grid point
@@ -174,10 +191,8 @@ def _stability(out_dir, quick, smoke, log):
             for j, m in enumerate(methods):
                 stability_map.plot_map(rows, a, m, ax=axes[i][j])
         fig.tight_layout()
-        path = os.path.join(out_dir, "stability_map.png")
-        fig.savefig(path, dpi=110)
+        res["charts"] = [_save_chart(fig, out_dir, "stability_map", fmt, dpi)]
         plt.close(fig)
-        res["charts"] = [path]
     return res
 
 
@@ -188,8 +203,12 @@ def run_bench(
     quick: bool = False,
     smoke: bool = False,
     log=lambda msg: None,
+    fmt: str = "png",
+    dpi: float = 110,
 ) -> dict:
-    """Run the chosen suites, write their files to ``out_dir``; returns {suite: result}."""
+    """Run the chosen suites, write their files to ``out_dir`` (charts as ``fmt``: png, pdf
+    or svg, at ``dpi``); returns {suite: result}. ``log(message)`` is called
+    :func:`planned_steps` times, after each scene, grid point and suite step."""
     bad = [s for s in suites if s not in SUITES]
     if bad:
         raise ValueError(f"suite must be one of {', '.join(SUITES)}, got {bad[0]!r}")
@@ -197,13 +216,14 @@ def run_bench(
     out = {}
     t0 = time.perf_counter()
     if "work-precision" in suites:
-        out["work-precision"] = _work_precision(out_dir, quick, smoke, log)
+        out["work-precision"] = _work_precision(out_dir, quick, smoke, log, fmt, dpi)
     if "scaling" in suites:
         res = scaling.run(quick=quick or smoke)
         _write_json(os.path.join(out_dir, "scaling.json"), res)
         out["scaling"] = res
+        log("scaling: done")
     if "stability" in suites:
-        out["stability"] = _stability(out_dir, quick, smoke, log)
+        out["stability"] = _stability(out_dir, quick, smoke, log, fmt, dpi)
     out["wall_s"] = time.perf_counter() - t0
     out["matplotlib"] = _pyplot() is not None
     return out

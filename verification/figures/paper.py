@@ -4,7 +4,7 @@
     run_figures("figures")                 # every figure
     run_figures("figures", only=["mu_beta"])
 
-For each figure NAME the output directory gets NAME.png, NAME.json (parameters, laws and
+For each figure NAME the output directory gets NAME.png (or .pdf, .svg), NAME.json (parameters, laws and
 their prefactors, findings, wall time) and one CSV per table (NAME.csv, or NAME-TABLE.csv),
 and INDEX.md lists every figure in the directory: what it shows and where it agrees with or
 differs from the paper (the findings, computed in the run). Sweeps are kept in
@@ -28,7 +28,9 @@ from . import data as fd
 from . import plots as fp
 from . import profiles as fpr
 
-__all__ = ["FIGURES", "FigureSpec", "run_figures", "write_index"]
+__all__ = ["FIGURES", "IMAGE_FORMATS", "FigureSpec", "run_figures", "write_index"]
+
+IMAGE_FORMATS = ("png", "pdf", "svg")
 
 
 class FigureSpec(NamedTuple):
@@ -68,6 +70,19 @@ def _draw_pair(left, right):
         return fig
 
     return draw
+
+
+def _draw_cumulative(data):
+    """(a) drag and (b) lift, each with its h(x) in a strip below (no curve under a legend)."""
+    _, Figure = fp.require_matplotlib()
+    fig = Figure(figsize=(10.0, 4.6), layout="constrained")
+    grid = fig.add_gridspec(2, 2, height_ratios=(3, 1))
+    for col, which, tag in ((0, "drag", "(a)"), (1, "lift", "(b)")):
+        top = fig.add_subplot(grid[0, col])
+        strip = fig.add_subplot(grid[1, col], sharex=top)
+        fp.plot_cumulative(data, which, top, h_ax=strip)
+        _label(top, tag)
+    return fig
 
 
 def _draw_single(fn, size=(5.5, 4.0)):
@@ -133,12 +148,9 @@ FIGURES: dict[str, FigureSpec] = {
             "cumulative",
             "Cumulative drag and lift",
             "cumulative drag (a: the paper's cylinder form and the moving-wall form) and "
-            "lift (b) at lam = 0.05, beta = 4 (alpha = 0.1) with h on the second axis",
+            "lift (b) at lam = 0.05, beta = 4 (alpha = 0.1), with h(x) in a strip below each",
             fpr.cumulative,
-            _draw_pair(
-                lambda d, ax: fp.plot_cumulative(d, "drag", ax),
-                lambda d, ax: fp.plot_cumulative(d, "lift", ax),
-            ),
+            _draw_cumulative,
         ),
         FigureSpec(
             "large_lambda",
@@ -177,16 +189,16 @@ def _write_json(path: Path, obj):
     os.replace(tmp, path)
 
 
-def _save(spec: FigureSpec, data, out: Path, wall_s: float) -> list[Path]:
+def _save(spec: FigureSpec, data, out: Path, wall_s: float, fmt="png", dpi=150) -> list[Path]:
     files = []
     for table, rows in data.tables.items():
         name = f"{spec.name}.csv" if len(data.tables) == 1 else f"{spec.name}-{table}.csv"
         _write_csv(out / name, rows)
         files.append(out / name)
     fig = spec.draw(data)
-    png = out / f"{spec.name}.png"
-    fig.savefig(png, dpi=150)
-    files.append(png)
+    image = out / f"{spec.name}.{fmt}"
+    fig.savefig(image, format=fmt, dpi=dpi)
+    files.append(image)
     meta = {
         "name": spec.name,
         "title": spec.title,
@@ -219,8 +231,9 @@ def write_index(out) -> Path:
             continue
         m = json.loads(f.read_text())
         total += m["wall_s"]
+        image = next((x for x in m["files"] if x.rsplit(".", 1)[-1] in IMAGE_FORMATS), "")
         lines += [
-            f"## {m['title']} (`{name}.png`)",
+            f"## {m['title']} (`{image}`)",
             "",
             f"Shows: {m['shows']}.",
             "",
@@ -230,7 +243,7 @@ def write_index(out) -> Path:
         lines += [f"- {x}" for x in m["findings"]]
         lines += [
             "",
-            f"Data: {', '.join(f'`{x}`' for x in m['files'] if not x.endswith('.png'))}; "
+            f"Data: {', '.join(f'`{x}`' for x in m['files'] if x != image)}; "
             f"computed in {m['wall_s']:.1f} s.",
             "",
         ]
@@ -240,11 +253,16 @@ def write_index(out) -> Path:
     return path
 
 
-def run_figures(out="figures", only=None, workers=None, progress=None, log=None) -> dict:
-    """Compute and draw the figures ``only`` (names; all by default) into ``out``.
+def run_figures(
+    out="figures", only=None, workers=None, progress=None, log=None, fmt="png", dpi=150, done=None
+) -> dict:
+    """Compute and draw the figures ``only`` (names; all by default) into ``out``, as
+    ``fmt`` (png, pdf or svg) at ``dpi``; ``done(name)`` is called after each figure.
 
-    Returns {name: wall seconds}. Raises ValueError for an unknown name and ImportError
-    (with the install hint) when matplotlib is missing."""
+    Returns {name: wall seconds}. Raises ValueError for an unknown name or format and
+    ImportError (with the install hint) when matplotlib is missing."""
+    if fmt not in IMAGE_FORMATS:
+        raise ValueError(f"fmt must be one of {', '.join(IMAGE_FORMATS)}, got {fmt!r}")
     fp.require_matplotlib()
     names = list(FIGURES) if not only else list(only)
     unknown = [n for n in names if n not in FIGURES]
@@ -259,9 +277,11 @@ def run_figures(out="figures", only=None, workers=None, progress=None, log=None)
         t0 = time.perf_counter()
         data = spec.compute(ctx)
         wall = time.perf_counter() - t0
-        _save(spec, data, out, wall)
+        _save(spec, data, out, wall, fmt, dpi)
         times[name] = time.perf_counter() - t0
         if log is not None:
             log(f"{name}: {times[name]:.1f} s")
+        if done is not None:
+            done(name)
     write_index(out)
     return times

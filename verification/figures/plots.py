@@ -52,18 +52,11 @@ def _ax(ax):
     return new_axes() if ax is None else ax
 
 
-def _plain_log_ticks(axis):
-    """Label a log axis 0.3, 1, 2 rather than 3x10^-1 (the range spans one decade or so)."""
-    import math
+def _label_log(ax):
+    """Plain-number labels on the log axes, minor ticks labelled on short spans."""
+    from ...numerics.plotting import label_log_axes
 
-    from matplotlib.ticker import FormatStrFormatter, FuncFormatter
-
-    def minor(v, _pos):
-        lead = round(v / 10 ** math.floor(math.log10(v))) if v > 0 else 0
-        return f"{v:g}" if lead in (2, 3, 5) else ""
-
-    axis.set_major_formatter(FormatStrFormatter("%g"))
-    axis.set_minor_formatter(FuncFormatter(minor))
+    label_log_axes(ax)
 
 
 def _col(rows, key, **where):
@@ -100,13 +93,15 @@ def plot_profiles(data, quantity="h", ax=None):
         ax.plot(x, y, color=COLORS[i], lw=1.0, label=rf"$\lambda = {lam:g}$")
     ax.set_xlim(-2.0, 2.0)
     ax.set_xlabel(r"$\bar x$")
-    if quantity == "h":
-        ax.set_ylim(0.0, 4.0)
+    if quantity == "h":  # every curve whole inside the window (lam = 5 reaches h = 5.5)
+        top = max(float(ln.get_ydata()[np.abs(ln.get_xdata()) <= 2.0].max()) for ln in ax.lines)
+        ax.set_ylim(0.0, 1.08 * top)
         ax.set_ylabel(r"film thickness $\bar h$")
     else:
         ax.set_ylabel(r"pressure $\bar p$")
     ax.set_title(rf"$\alpha = {data.meta['alpha']:g}$, $\beta = {data.meta['beta']:g}$", fontsize=9)
-    ax.legend(fontsize=8)
+    # h: above the contact's middle, where the films are thin; p: upper right, past the exit
+    ax.legend(fontsize=8, loc="upper center" if quantity == "h" else "upper right")
     return ax
 
 
@@ -158,35 +153,37 @@ def plot_dry_pressure(data, ax=None):
     return ax
 
 
-def plot_cumulative(data, which="drag", ax=None):
+def plot_cumulative(data, which="drag", ax=None, h_ax=None):
     """Cumulative drag (which="drag": the paper's cylinder form and the moving-wall form) or
-    lift ("lift"), with h(x) on a second axis."""
+    lift ("lift") on ``ax``, and h(x) on ``h_ax`` (a strip below sharing x; none: no h)."""
     ax = _ax(ax)
     rows = data.tables["profile"]
     x, y = _xy(rows, "x", f"cumulative_{which}")
-    _, h = _xy(rows, "x", "h")
-    ax2 = ax.twinx()
-    ax2.plot(x, h, color=COLORS[1], lw=0.6, alpha=0.6)
-    ax2.set_ylim(0.0, 3.0)
-    ax2.set_ylabel(r"film thickness $\bar h$", color=COLORS[1])
-    ax.set_zorder(ax2.get_zorder() + 1)
-    ax.patch.set_visible(False)
     if which == "drag":
         _, w = _xy(rows, "x", "cumulative_drag_wall")
         ax.plot(x, y, color=COLORS[0], lw=1.2, label=r"$\mathcal{D}(\bar x)$, cylinder (paper)")
         ax.plot(x, w, color="k", ls="--", lw=1.2, label="moving wall (same total)")
-        ax.set_ylabel("cumulative drag", color=COLORS[0])
+        ax.set_ylabel(r"cumulative drag $\mathcal{D}$")
     else:
         ax.plot(x, y, color=COLORS[0], lw=1.2, label=r"$\mathcal{L}(\bar x)$")
-        ax.set_ylabel("cumulative lift", color=COLORS[0])
+        ax.set_ylabel(r"cumulative lift $\mathcal{L}$")
     ax.set_xlim(-1.5, 1.5)
-    ax.set_xlabel(r"$\bar x$")
     ax.set_title(
         rf"$\lambda = {data.meta['lam']:g}$, $\alpha = {data.meta['alpha']:g}$, "
         rf"$\beta = {data.meta['beta']:g}$",
         fontsize=9,
     )
-    ax.legend(fontsize=8, loc="lower left" if which == "drag" else "upper left", framealpha=0.9)
+    ax.legend(fontsize=8, loc="upper left", framealpha=0.9)
+    ax.grid(True, lw=0.3, alpha=0.5)
+    if h_ax is None:
+        ax.set_xlabel(r"$\bar x$")
+        return ax
+    _, h = _xy(rows, "x", "h")
+    h_ax.plot(x, h, color=COLORS[1], lw=0.8)
+    h_ax.set_ylim(0.0, 1.05 * float(h[np.abs(x) <= 1.5].max()))
+    h_ax.set_ylabel(r"film $\bar h$", color=COLORS[1])
+    h_ax.set_xlabel(r"$\bar x$")
+    ax.tick_params(labelbottom=False)
     return ax
 
 
@@ -213,30 +210,73 @@ def _smooth_law_lines(ax, meta, lam):
     )
 
 
+MARKERS = ("o", "s", "^", "D", "v", "P", "X")
+LINESTYLES = ("-", "--", "-.", ":", "-", "--", "-.")
+
+
+def _alpha_spread_inset(ax, rows, values, lam_range):
+    """An inset of mu(alpha)/mu(alpha_ref) - 1 in percent against lam: the alpha curves of
+    the main panel lie within a few percent of each other (the paper's claim 1)."""
+    ref = values[-1]
+    lam_r, mu_r = _xy(rows, "lam", "mu", alpha=ref, beta=0.2)
+    ins = ax.inset_axes([0.53, 0.07, 0.44, 0.36])
+    for i, a in enumerate(values[:-1]):
+        lam, mu = _xy(rows, "lam", "mu", alpha=a, beta=0.2)
+        common, ia, ib = np.intersect1d(lam, lam_r, return_indices=True)
+        ins.plot(
+            common,
+            100 * (mu[ia] / mu_r[ib] - 1),
+            marker=MARKERS[i],
+            ms=2.5,
+            lw=0.8,
+            ls=LINESTYLES[i],
+            color=COLORS[i],
+        )
+    ins.axhline(0.0, color=COLORS[len(values) - 1], lw=0.8, ls=LINESTYLES[len(values) - 1])
+    ins.set_xscale("log")
+    ins.set_xlim(*lam_range)
+    ins.tick_params(labelsize=6)
+    ins.set_title(rf"$\mu/\mu(\alpha = {ref:g}) - 1$ [%]", fontsize=7, pad=2)
+    ins.patch.set_alpha(0.92)
+    _label_log(ins)
+    return ins
+
+
 def plot_mu_lambda(data, family="alpha", ax=None):
-    """mu(lam) for several alpha at beta = 0.2 (family="alpha") or several beta at alpha = 0.1."""
+    """mu(lam) for several alpha at beta = 0.2 (family="alpha", with an inset of their
+    relative differences) or several beta at alpha = 0.1."""
     ax = _ax(ax)
     rows = data.tables["mu"]
     if family == "alpha":
-        values = data.meta["alphas_at_beta_0.2"]
-        for i, a in enumerate(values):
-            lam, mu = _xy(rows, "lam", "mu", alpha=a, beta=0.2)
-            ax.plot(lam, mu, "o-", ms=3, lw=1.0, color=COLORS[i], label=rf"$\alpha = {a:g}$")
+        key, values, fixed = "alpha", data.meta["alphas_at_beta_0.2"], {"beta": 0.2}
         ax.set_title(r"$\beta = 0.2$", fontsize=9)
     else:
-        values = data.meta["betas_at_alpha_0.1"]
-        for i, b in enumerate(values):
-            lam, mu = _xy(rows, "lam", "mu", alpha=0.1, beta=b)
-            ax.plot(lam, mu, "o-", ms=3, lw=1.0, color=COLORS[i], label=rf"$\beta = {b:g}$")
+        key, values, fixed = "beta", data.meta["betas_at_alpha_0.1"], {"alpha": 0.1}
         ax.set_title(r"$\alpha = 0.1$", fontsize=9)
-    _smooth_law_lines(
-        ax, data.meta, np.geomspace(min(data.meta["lams"]), max(data.meta["lams"]), 50)
-    )
+    sym = {"alpha": r"\alpha", "beta": r"\beta"}[key]
+    for i, v in enumerate(values):
+        lam, mu = _xy(rows, "lam", "mu", **{key: v}, **fixed)
+        ax.plot(
+            lam,
+            mu,
+            marker=MARKERS[i],
+            ms=3.5,
+            mfc="none",
+            lw=1.0,
+            ls=LINESTYLES[i],
+            color=COLORS[i],
+            label=rf"${sym} = {v:g}$",
+        )
+    lams = (min(data.meta["lams"]), max(data.meta["lams"]))
+    _smooth_law_lines(ax, data.meta, np.geomspace(*lams, 50))
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"speed $\lambda$")
     ax.set_ylabel(r"friction $\mu\,2R/\ell$")
     ax.legend(fontsize=7, loc="upper left")
+    _label_log(ax)
+    if family == "alpha":
+        _alpha_spread_inset(ax, rows, values, lams)
     return ax
 
 
@@ -255,7 +295,7 @@ def plot_mu_beta(data, ax=None):
     ax.set_yscale("log")
     lo, hi = ax.get_ylim()
     ax.set_ylim(lo, hi * 2.2)  # room for the legend above the curves
-    _plain_log_ticks(ax.yaxis)
+    _label_log(ax)
     ax.set_xlabel(r"amplitude $\beta$")
     ax.set_ylabel(r"friction $\mu\,2R/\ell$")
     ax.set_title(r"$\alpha = 0.1$", fontsize=9)
@@ -284,6 +324,7 @@ def plot_mu_beta_small(data, ax=None):
     ax.set_ylabel(r"$\frac{1}{2}[\mu(\beta) + \mu(-\beta)] - \mu_0$")
     ax.set_title(r"small $\beta$: even part, $\alpha = 0.1$", fontsize=9)
     ax.legend(fontsize=7, loc="upper left")
+    _label_log(ax)
     return ax
 
 
@@ -306,6 +347,7 @@ def plot_large_lambda_mu(data, ax=None):
     ax.set_ylabel(r"friction $\mu\,2R/\ell$")
     ax.set_title(rf"$\alpha = {data.meta['alpha']:g}$", fontsize=9)
     ax.legend(fontsize=8, loc="upper left")
+    _label_log(ax)
     return ax
 
 
@@ -331,6 +373,7 @@ def plot_large_lambda_dmu(data, ax=None):
     ax.set_ylabel(r"$(\mu - \mu_0)\,2R/\ell$")
     ax.set_title(rf"$\lambda = 1000$, $\alpha = {data.meta['alpha']:g}$", fontsize=9)
     ax.legend(fontsize=6.5, loc="upper left")
+    _label_log(ax)
     return ax
 
 
@@ -354,4 +397,5 @@ def plot_dry_width(data, ax=None):
     ax.set_ylabel(r"total contact width $n\,\bar\ell_f$")
     ax.set_title(rf"$\alpha = {data.meta['alpha']:g}$", fontsize=9)
     ax.legend(fontsize=8)
+    _label_log(ax)
     return ax

@@ -49,6 +49,7 @@ def _profile_solutions(ctx):
 def _profile_rows(sol, x_max=None):
     x, D = sol.cumulative_drag()
     _, Lc = sol.cumulative_lift()
+    x, D, Lc = x[:-1], D[:-1], Lc[:-1]  # the nodes (the last entry is x = +inf, the totals)
     keep = np.ones_like(x, bool) if x_max is None else np.abs(x) <= x_max
     return [
         dict(
@@ -194,9 +195,11 @@ def wall_drag_cumulative(sol):
 
 def cumulative(ctx) -> FigureData:
     s = _profile_solutions(ctx)[Params(0.05, 0.1, 4.0)]
-    x, D = s.cumulative_drag()
-    _, Lc = s.cumulative_lift()
+    _, D_all = s.cumulative_drag()
+    _, L_all = s.cumulative_lift()
+    x, D, Lc = s.x, D_all[:-1], L_all[:-1]  # at the nodes; [-1] of *_all: x = +inf
     W = wall_drag_cumulative(s)
+    W_total = W[-1] + 2 * s.params.lam / (3 * abs(x[-1]))  # the right tail, h ~ x^2
     keep = np.abs(x) <= 2.0
     rows = _profile_rows(s, x_max=2.0)
     for r, w in zip(rows, W[keep], strict=True):
@@ -217,12 +220,12 @@ def cumulative(ctx) -> FigureData:
         "spread over the contact, as the paper describes",
         "the paper's cylinder-form D(x) (shear on the cylinder plus the pressure "
         "projection h_top' p) swings by several times its final value across each tooth "
-        f"(range {D.min():.3g}..{D.max():.3g} against the final {D[-1]:.3g}): the pressure "
+        f"(range {D.min():.3g}..{D.max():.3g} against the total {D_all[-1]:.3g}): the pressure "
         "and slope terms cancel tooth by tooth; the moving-wall form (dashed) is "
         "monotone where h > 3h*/4 and carries the same total",
-        f"totals at the last node: cylinder form {D[-1]:.5g}, wall form {W[-1]:.5g} "
-        f"(trapezoid; solver drag {s.drag:.5g}, mu = 3/4 drag = {s.mu:.4g}); lift "
-        f"{Lc[-1]:.5g} (4/3 less the right tail)",
+        f"totals with both far-field tails: cylinder form {D_all[-1]:.5g}, wall form "
+        f"{W_total:.5g} (trapezoid on the nodes; solver drag {s.drag:.5g}, mu = 3/4 drag = "
+        f"{s.mu:.4g}); lift {L_all[-1]:.5g} (= 4/3)",
     ]
     return FigureData(
         "cumulative",
