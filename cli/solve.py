@@ -37,6 +37,7 @@ paper's profile case lam=0.5, alpha=0.1, beta=1."""
 
 
 def add_arguments(ap) -> None:
+    """The parameters, the model, the method and the tolerance, then the outputs."""
     ap.add_argument(
         "--lam",
         type=float,
@@ -101,6 +102,11 @@ def add_arguments(ap) -> None:
         metavar="T",
         help="target relative accuracy of c, h*, mu; in [1e-12, 1e-2]",
     )
+    add_output_arguments(ap)
+
+
+def add_output_arguments(ap) -> None:
+    """--json, --profile, --plot, --format, --dpi."""
     ap.add_argument(
         "--json",
         action="store_true",

@@ -46,8 +46,6 @@ LONG_FUNCTIONS = {
         "the strategy: the strategy helper splits it into start/path/retries/refine/estimate"
     ),
     ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
-    ("verification/figures/data.py", "large_lambda"): "figures: the docs helper splits it",
-    ("cli/solve.py", "add_arguments"): "the CLI: the docs helper splits it",
     ("numerics/reduced/dry_contact.py", "dry_contact"): "the exact dry contact: split next",
     (
         "numerics/crosscheck/bvp.py",
@@ -67,7 +65,6 @@ LONG_MODULES = {
     "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",
     "verification/checks/exponents.py": "verification checks: the tests helper splits it",
     "verification/checks/friction.py": "verification checks: the tests helper splits it",
-    "verification/figures/data.py": "figures: the docs helper splits it",
 }
 
 

@@ -8,6 +8,7 @@ import pytest
 
 from softlube import numerics as n
 from softlube.verification.figures import data as fd
+from softlube.verification.figures import large_lambda as fl
 from softlube.verification.figures import plots as fp
 from softlube.verification.figures import profiles as fpr
 from softlube.verification.figures.paper import FIGURES, run_figures
@@ -26,21 +27,21 @@ def test_large_lambda_law_matches_the_asymptotics_package():
     from softlube.asymptotics import semi_analytic_law
 
     for lam, beta in [(1000.0, 4.0), (100.0, 1.0), (1e4, 10.0)]:
-        mu, c = fd.large_lambda_law(lam, beta, 11 * math.pi / 8, 1.5 * math.pi)
+        mu, c = fl.large_lambda_law(lam, beta, 11 * math.pi / 8, 1.5 * math.pi)
         ref = semi_analytic_law(lam, beta)
         assert mu == pytest.approx(ref["mu"], rel=1e-12) and c == pytest.approx(ref["c"], rel=1e-12)
-        mu, c = fd.large_lambda_law(lam, beta, 1.5 * math.pi, 1.5 * math.pi, eps_squared=False)
+        mu, c = fl.large_lambda_law(lam, beta, 1.5 * math.pi, 1.5 * math.pi, eps_squared=False)
         ref = semi_analytic_law(lam, beta, paper_form=True)
         assert mu == pytest.approx(ref["mu"], rel=1e-12) and c == pytest.approx(ref["c"], rel=1e-12)
 
 
 def test_derived_law_variant_is_the_asymptotics_constants():
-    d2, l2, eps, finite = fd.LAW_VARIANTS[fd.DERIVED]
+    d2, l2, eps, finite = fl.LAW_VARIANTS[fl.DERIVED]
     assert eps and not finite and d2 == pytest.approx(fd.constant("D2"), rel=1e-14)
     assert l2 == pytest.approx(fd.constant("L2"), rel=1e-14)
     # the finite-ahat law tends to the ahat -> 0 one as alpha -> 0
-    a = fd.large_lambda_law(1000.0, 4.0, d2, l2, alpha=1e-6)
-    b = fd.large_lambda_law(1000.0, 4.0, d2, l2)
+    a = fl.large_lambda_law(1000.0, 4.0, d2, l2, alpha=1e-6)
+    b = fl.large_lambda_law(1000.0, 4.0, d2, l2)
     assert a[0] == pytest.approx(b[0], rel=1e-12) and a[1] == pytest.approx(b[1], rel=1e-12)
 
 

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from . import data as fd
+from . import large_lambda as fl
 from . import plots as fp
 from . import profiles as fpr
 
@@ -158,7 +159,7 @@ FIGURES: dict[str, FigureSpec] = {
             "mu against lam at alpha = 0.6, beta = 0, 4, 10, numerics and the semi-analytic "
             "law (a); mu - mu0 against beta at lam = 1000 with the law for each candidate "
             "eps^2 coefficient (b)",
-            fd.large_lambda,
+            fl.large_lambda,
             _draw_pair(fp.plot_large_lambda_mu, fp.plot_large_lambda_dmu),
         ),
         FigureSpec(
