@@ -51,8 +51,6 @@ LONG_FUNCTIONS = {
         "the strategy: the strategy helper splits it into start/path/retries/refine/estimate"
     ),
     ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
-    ("verification/figures/data.py", "large_lambda"): "figures: the docs helper splits it",
-    ("cli/solve.py", "add_arguments"): "the CLI: the docs helper splits it",
 }
 
 #: module path relative to the package root -> why it is still long
@@ -62,7 +60,6 @@ LONG_MODULES = {
     "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",
     "verification/checks/exponents.py": "verification checks: the tests helper splits it",
     "verification/checks/friction.py": "verification checks: the tests helper splits it",
-    "verification/figures/data.py": "figures: the docs helper splits it",
 }
 
 
