@@ -25,8 +25,9 @@ Layout (folders are layers; each module has one job; docs/design.md is the desig
 params, settings, errors, solution, path, relative_error
     the records: parameters, every budget and tolerance, the errors a failed solve raises,
     the result, the path it took; the relative error every comparison uses.
-solve, physical, reference_problems
-    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets.
+solve, physical, reference_problems, plotting
+    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets; plots
+    of a solution and of a sweep (``Solution.plot``, matplotlib imported on first use).
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/

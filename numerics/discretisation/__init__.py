@@ -6,8 +6,9 @@ interval
     the Hermite-Simpson interval formula, once: midpoint, Simpson row, Hermite load.
 hermite_simpson
     the 4th-order Hermite-Simpson rows of a model, the bordered Jacobian, :class:`System`.
-kernels
-    the compiled (numba) loops of one Newton step of the full model.
+kernels, compile_notice
+    the compiled (numba) loops of one Newton step of the full model; the one-line notice
+    on stderr before numba compiles them.
 bordered
     the O(n) bordered tridiagonal solve.
 adaptation
