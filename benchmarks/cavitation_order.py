@@ -22,10 +22,11 @@ import math
 import numpy as np
 
 from softlube import numerics as n
+from softlube.numerics.discretisation.cavitation_forces import scalars
 from softlube.numerics.discretisation.cavitation_rows import pack
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.settings import DEFAULT_SETTINGS
-from softlube.numerics.solvers import cavitation as cs
+from softlube.numerics.solvers.cavitation_context import CavitationContext
 from softlube.numerics.solvers.semismooth import interpolate
 
 
@@ -40,12 +41,12 @@ def quantities(params, sol, k: int):
     theta = np.asarray(sol.theta)
     z0 = pack(sol.p, theta, np.full(sol.x.size, sol.h_star), np.interp(m0.xm, sol.x, theta), sol.c)
     m, z = interpolate(m0, z0, params, split(sol.x, k))
-    path = cs._Path(sol.p_cav, 1.0, DEFAULT_SETTINGS)
+    path = CavitationContext(sol.p_cav, 1.0, DEFAULT_SETTINGS)
     path.eps = 0.0
     path.cavity_weight = 1.0  # the scheme's reformation rows, as at the solver's target
     m, z = path.solve(m, z, params, "order study", 1e-13, max_iter=60)
     rounding = DEFAULT_SETTINGS.cavitation.front_p_rounding
-    return cs._scalars(m, z, params, sol.p_cav, rounding), m.x.size
+    return scalars(m, z, params, sol.p_cav, rounding), m.x.size
 
 
 def main(argv=None):

@@ -234,9 +234,9 @@ MUTANTS = [
     # -- estimates, tolerances, domain, meshes ------------------------------------------
     (
         "richardson_15",
-        "numerics/solvers/strategy.py",
-        "np.abs(q_f - q_c) / 15.0 / relative_scale(q_f)",
-        "np.abs(q_f - q_c) / 150.0 / relative_scale(q_f)",
+        "numerics/solvers/full_hooks.py",
+        "richardson_divisor: float = 15.0",
+        "richardson_divisor: float = 150.0",
         CORE,
         "Richardson factor 15 -> 150",
     ),
@@ -251,14 +251,14 @@ MUTANTS = [
     (
         "kappa_exp",
         "numerics/solvers/strategy.py",
-        "return (2880.0 * tol / st.kappa_nodes) ** 0.2",
-        "return (2880.0 * tol / st.kappa_nodes) ** 0.25",
+        "return (2880.0 * tol / settings.kappa_nodes) ** 0.2",
+        "return (2880.0 * tol / settings.kappa_nodes) ** 0.25",
         CORE,
         "first mesh accuracy from tol",
     ),
     (
         "rigid_start",
-        "numerics/solvers/strategy.py",
+        "numerics/solvers/full_hooks.py",
         "p = (lam * ac**-1.5 / 6.0) *",
         "p = (lam * ac**-1.5 / 3.0) *",
         CORE,

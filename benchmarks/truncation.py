@@ -9,7 +9,7 @@ Prints, for each reference problem of the test panel, the largest relative chang
 
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.settings import SolverSettings
-from softlube.numerics.solvers.strategy import solve_newton
+from softlube.numerics.solvers.full_hooks import solve_newton
 
 
 def main():

@@ -31,7 +31,7 @@ from .reduced.rigid import solve_rigid
 from .settings import DEFAULT_SETTINGS, SolverSettings
 from .solution import Solution
 from .solvers.cavitation import solve_cavitation
-from .solvers.strategy import solve_newton
+from .solvers.full_hooks import solve_newton
 
 __all__ = ["METHODS", "MODELS", "TOL_RANGE", "ModelSpec", "solve"]
 

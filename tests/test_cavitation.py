@@ -13,6 +13,7 @@ import pytest
 
 from softlube import numerics as n
 from softlube.asymptotics import swift_stieber as ss
+from softlube.numerics.discretisation import cavitation_forces
 from softlube.numerics.discretisation import cavitation_rows as cd
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.models import cavitation
@@ -356,8 +357,6 @@ def test_reformation_interval_integrals_are_split_at_the_front():
     # Simpson's rule across the interval was 12% off in the wall drag here
     from scipy.integrate import quad
 
-    from softlube.numerics.solvers import cavitation as cs
-
     lam, c, H, p7 = 2.0, -1.0, 1.0, 0.03
     P = n.Params(lam, 0.1, 0.0)
     x = np.linspace(-1.0, 1.0, 11)
@@ -393,7 +392,7 @@ def test_reformation_interval_integrals_are_split_at_the_front():
         two(lambda t: 0.0, lambda t: -2 * t * pf(t)),
         two(lambda t: 0.0, pf),
     ]
-    (e, parts), *rest = cs._reformation_intervals(
+    (e, parts), *rest = cavitation_forces.reformation_intervals(
         mesh, z, P, 0.0, n.DEFAULT_SETTINGS.cavitation.front_p_rounding
     )
     assert e == 6 and not rest
@@ -464,9 +463,9 @@ def test_small_lam_box_point_with_interior_fronts_matches_the_zone_reference():
 def test_a_front_that_is_not_moved_is_refused(monkeypatch):
     # the guard behind the moves: with them disabled the lam 27.7 scene's state (R = 24.7)
     # is refused with the diagnostics, not returned
-    from softlube.numerics.solvers import cavitation as cs
+    from softlube.numerics.solvers import cavitation_context
 
-    monkeypatch.setattr(cs, "moved_fronts", lambda *a: None)
+    monkeypatch.setattr(cavitation_context, "moved_fronts", lambda *a: None)
     with pytest.raises(n.ConvergenceError, match="times what the film builds") as exc:
         n.solve(FRONT_SCENE, tol=1e-6, model="cavitation")
     assert exc.value.stage == "cavitation reformation"

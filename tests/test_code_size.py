@@ -29,21 +29,12 @@ LONG_FUNCTIONS = {
     ("numerics/solvers/arclength.py", "arclength_continuation"): (
         "solvers: the strategy helper splits it with the shared strategy"
     ),
-    ("numerics/solvers/cavitation.py", "_continue"): (
-        "the cavitation solver's own continuation: replaced by the shared strategy's hooks"
-    ),
-    ("numerics/solvers/cavitation.py", "solve_cavitation"): (
-        "the cavitation solver's own strategy: replaced by the shared strategy's hooks"
-    ),
     ("numerics/solvers/cavitation_arclength.py", "arclength_beta"): (
         "the cavitation arclength: replaced by the shared arclength (strategy helper)"
     ),
     ("numerics/solvers/newton.py", "newton"): "solvers: the strategy helper splits it",
     ("numerics/solvers/semismooth.py", "interpolate"): (
         "cavitation: the strategy helper splits it"
-    ),
-    ("numerics/solvers/strategy.py", "solve_newton"): (
-        "the strategy: the strategy helper splits it into start/path/retries/refine/estimate"
     ),
     ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
     ("verification/figures/data.py", "large_lambda"): "figures: the docs helper splits it",
@@ -62,7 +53,6 @@ LONG_FUNCTIONS = {
 #: module path relative to the package root -> why it is still long
 LONG_MODULES = {
     "numerics/crosscheck/shooting.py": "the shooting baseline: split next",
-    "numerics/solvers/cavitation.py": "the cavitation solver: the strategy helper splits it",
     "numerics/solvers/semismooth.py": "cavitation: the strategy helper splits it",
     "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",
     "verification/checks/exponents.py": "verification checks: the tests helper splits it",

@@ -10,8 +10,9 @@ import pytest
 from softlube import numerics as n
 from softlube.numerics.solvers.arclength import arclength_continuation
 from softlube.numerics.solvers.branch import LOG_LAM, Context, solve_on
+from softlube.numerics.solvers.full_hooks import rigid_start as _rigid_start
 from softlube.numerics.solvers.newton import newton
-from softlube.numerics.solvers.strategy import _kappa, _rigid_start
+from softlube.numerics.solvers.strategy import kappa_for as _kappa
 
 
 @dataclass(frozen=True)

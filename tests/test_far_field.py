@@ -232,7 +232,7 @@ def test_tails_match_ode_integration(lam, alpha, beta, phase, c, H):
 def test_truncation_error_below_estimate():
     """Doubling the domain changes c, h*, mu by less than the reported error estimate."""
     from softlube.numerics.settings import SolverSettings
-    from softlube.numerics.solvers.strategy import solve_newton
+    from softlube.numerics.solvers.full_hooks import solve_newton
 
     params = n.Params(0.5, 0.1, 1.0)
     a = solve_newton(params, tol=1e-9, settings=SolverSettings(x_hat=30.0))

@@ -13,7 +13,7 @@ from softlube import numerics as n
 from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.relative_error import relative_errors
 from softlube.numerics.settings import DEFAULT_SETTINGS
-from softlube.numerics.solvers.strategy import solve_newton
+from softlube.numerics.solvers.full_hooks import solve_newton
 from softlube.numerics.solvers.truncation import truncation_estimate
 from softlube.verification.slopes import fit_slope, local_slopes
 
@@ -279,7 +279,7 @@ def test_solution_does_not_depend_on_the_start_speed():
     # `box_sweep.py --random 100 --seed 7`) runs away from the target, and the solve
     # retries from the next start speed of start_speeds(); forcing lam0 = 100 takes a
     # different path. Both estimates are <= tol/2, so honest estimates differ by <= tol.
-    import softlube.numerics.solvers.strategy as fs
+    import softlube.numerics.solvers.full_hooks as fs
 
     P = n.Params(0.21319166160764508, 0.4103100484857832, -5.941764955729676, 0.3185829751011517)
     assert fs.start_speeds(P)[0] == 5.0 and len(fs.start_speeds(P)) == 3

@@ -16,7 +16,7 @@ from softlube.numerics.reference_problems import PANEL
 from softlube.numerics.relative_error import relative_errors
 from softlube.numerics.settings import DEFAULT_SETTINGS
 from softlube.numerics.solvers.branch import half_width
-from softlube.numerics.solvers.strategy import solve_newton
+from softlube.numerics.solvers.full_hooks import solve_newton
 from softlube.numerics.solvers.truncation import truncation_estimate
 
 

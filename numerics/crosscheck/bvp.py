@@ -49,7 +49,7 @@ from ..params import Params
 from ..relative_error import max_relative_error, relative_errors
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 from ..solution import Solution
-from ..solvers.strategy import solve_newton
+from ..solvers.full_hooks import solve_newton
 from ..solvers.truncation import ORDER, WIDENS, extension_nodes
 from .fixed_mesh import DiscreteSolution
 

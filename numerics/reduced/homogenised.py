@@ -248,7 +248,7 @@ def _rel(q, qc):
 def solve_homogenised(params: Params, tol: float = 1e-8) -> Solution:
     """Solve the homogenised model (module docstring). ``error_estimate`` = model error E +
     discretisation (Richardson, |Q_n - Q_n/2|/15)."""
-    from ..solvers.strategy import solve_newton
+    from ..solvers.full_hooks import solve_newton
 
     t0 = time.perf_counter()
     a_target = 0.5 * abs(params.beta)
