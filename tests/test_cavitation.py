@@ -669,3 +669,27 @@ def test_a_reformation_front_crossing_a_node_does_not_stall_the_beta_leg():
         )
     assert exc.value.stage == "cavitation mesh refinement"
     assert exc.value.params["beta"] == pytest.approx(4.895243118156342, rel=1e-12)
+
+
+def test_negative_p_cav_is_continuous_as_p_cav_goes_to_zero():
+    # p_cav < 0 (a liquid that holds some tension): behind the exit the cavity reforms into
+    # the full-film far field where T(x) ~ -lam/(3 x^3) rises to p_cav, at x_r =
+    # (lam/(3|p_cav|))^(1/3). The cavity's load deficit, ~p_cav x_r ~ -|p_cav|^(2/3), moves c
+    # by ~|p_cav|^(2/3); the full film beyond x_r adds the Couette drag int_{x_r}^inf
+    # 2 lam/(3 x^2) = 2 lam/(3 x_r) ~ |p_cav|^(1/3) to mu. So both go to the p_cav = 0 answer
+    # with those exponents (measured 0.65-0.66 and 0.34-0.35 here), and p >= p_cav
+    P = n.Params(5.0, 0.1, 0.0)
+    s0 = n.solve(P, tol=1e-6, model="cavitation")
+    dc, dmu = [], []
+    for p_cav in (-1e-5, -1e-4, -1e-3):
+        s = n.solve(P, tol=1e-6, model="cavitation", p_cav=p_cav)
+        assert s.p_cav == p_cav and s.to_dict()["p_cav"] == p_cav
+        assert s.p.min() >= p_cav - 1e-15 * abs(s.p).max() and s.theta.max() <= 1.0
+        dc.append(abs(s.c - s0.c))
+        dmu.append(abs(s.mu - s0.mu))
+    slope_c = np.polyfit(np.log10([1e-5, 1e-4, 1e-3]), np.log10(dc), 1)[0]
+    slope_mu = np.polyfit(np.log10([1e-5, 1e-4, 1e-3]), np.log10(dmu), 1)[0]
+    assert abs(slope_c - 2 / 3) < 0.05 and abs(slope_mu - 1 / 3) < 0.05, (slope_c, slope_mu)
+    # the reformation point where the series says (the zone's end is the first full node)
+    x_r = (P.lam / (3 * 1e-3)) ** (1 / 3)
+    assert abs(s.cavitated_zones[-1][1] - x_r) < 0.05 * x_r

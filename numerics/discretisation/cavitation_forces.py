@@ -7,12 +7,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..models.cavitation import right_tails
+from ..models.cavitation import right_tails, shear_drag, wall_drag
 from ..models.far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
 from ..models.full_sommerfeld import surface, surface_slope
 from ..params import Params
 from .cavitation_fronts import front_ratios
 from .cavitation_rows import interval_state, unpack
+from .hermite_simpson import hermite_load
 
 __all__ = ["forces", "reformation_intervals", "scalars"]
 
@@ -55,8 +56,8 @@ def reformation_intervals(m, z, params: Params, p_cav: float, p_rounding: float)
             h = pq + surface(x, params) - c
             th = np.ones(3) if film else hs / h
             total += [
-                wq @ (lam * (2.0 * th / (3.0 * h) - hs / (2.0 * h * h))),
-                wq @ (lam * (-th / (3.0 * h) + hs / (2.0 * h * h))),
+                wq @ wall_drag(h, th, hs, lam),
+                wq @ shear_drag(h, th, hs, lam),
                 wq @ (-surface_slope(x, params) * pq),
                 wq @ pq,
             ]
@@ -74,10 +75,10 @@ def forces(m, z, params: Params, p_cav: float, p_rounding: float):
     Hl = H[:-1]
 
     def wall(h, t):
-        return lam * (2.0 * t / (3.0 * h) - Hl / (2.0 * h * h))
+        return wall_drag(h, t, Hl, lam)
 
     def shear(h, t):
-        return lam * (-t / (3.0 * h) + Hl / (2.0 * h * h))
+        return shear_drag(h, t, Hl, lam)
 
     def simpson(L, M, R):
         return m.d * (L + 4.0 * M + R) / 6.0
@@ -89,7 +90,7 @@ def forces(m, z, params: Params, p_cav: float, p_rounding: float):
         -surface_slope(m.xm, params) * v["pm"],
         -surface_slope(m.x[1:], params) * p[1:],
     )
-    lift_i = m.d * 0.5 * (p[:-1] + p[1:]) + m.d**2 * (v["FL"] - v["FR"]) / 12.0
+    lift_i = hermite_load(m, p, v["FL"], v["FR"])
     for e, parts in reformation_intervals(m, z, params, p_cav, p_rounding):
         wall_i[e], shear_i[e], pres_i[e], lift_i[e] = parts
     x0, xn = m.x[0], m.x[-1]

@@ -64,6 +64,7 @@ from ..models.cavitation import cavity_indicator, fischer_burmeister, flux, righ
 from ..models.far_field import load_tail, pressure_tail
 from ..models.full_sommerfeld import LOAD
 from ..params import Params
+from .hermite_simpson import hermite_load
 from .mesh import Mesh
 
 __all__ = [
@@ -218,7 +219,7 @@ def residual_and_jacobian(
     hn = p[-1] + mesh.g[-1] - c
     Wl, Wlc, Wlh = load_tail(x0, None, c, H[0], params)
     rt = right_tails(xn, c, H[-1], params, p_cav)
-    Q = d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0
+    Q = hermite_load(mesh, p, FL, FR)
     e_n, e_m = (0.0, 0.0) if smoothing is None else smoothing
     fbn, fbn_a, fbn_b = fischer_burmeister((p - p_cav) / P_s, 1.0 - th, e_n)
     fbm, fbm_a, fbm_b = fischer_burmeister((pm - p_cav) / P_s, 1.0 - m, e_m)

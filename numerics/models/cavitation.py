@@ -54,6 +54,8 @@ __all__ = [
     "flux",
     "right_state",
     "right_tails",
+    "shear_drag",
+    "wall_drag",
 ]
 
 
@@ -78,6 +80,18 @@ def flux(h, theta, H, lam):
     Ft = lam * ih2
     FH = -lam * ih3
     return F, Fh, Ft, FH
+
+
+def wall_drag(h, theta, H, lam):
+    """Wall-form drag integrand lam theta/(6h) + h p'/2 = lam [2 theta/(3h) - H/(2h^2)]
+    (the Couette shear acts on the liquid fraction theta; p' = F in the film, 0 in a
+    cavity). At theta = 1 the full model's integrand."""
+    return lam * (2.0 * theta / (3.0 * h) - H / (2.0 * h * h))
+
+
+def shear_drag(h, theta, H, lam):
+    """Shear on the cylinder lam theta/(6h) - h p'/2 = lam [-theta/(3h) + H/(2h^2)]."""
+    return lam * (-theta / (3.0 * h) + H / (2.0 * h * h))
 
 
 def fischer_burmeister(a, b, eps=0.0):

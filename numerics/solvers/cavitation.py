@@ -50,17 +50,21 @@ from ..discretisation.cavitation_rows import pack, unpack
 from ..discretisation.mesh import make_mesh
 from ..errors import ConvergenceError, Status
 from ..models.cavitation import check_p_cav, right_tails
-from ..models.far_field import pressure_tail
 from ..params import Params
-from ..relative_error import relative_errors
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 from ..solution import Solution
 from . import strategy
-from .cavitation_context import CavitationContext, exact_on, floor_removal, remesh_exact, unsmooth
-from .cavitation_legs import continue_leg
+from .cavitation_context import (
+    CavitationContext,
+    exact_on,
+    floor_removal,
+    remesh_exact,
+    unsmooth,
+)
+from .cavitation_legs import continue_leg, p_cav_leg
+from .cavitation_truncation import truncation
 from .full_hooks import start_mesh
 from .semismooth import adapted_nodes, interpolate
-from .truncation import ORDER, WIDENS, TruncationEstimate, extension_nodes
 
 __all__ = [
     "CavitationHooks",
@@ -120,8 +124,10 @@ def rigid_depth_speed(depth: float) -> float:
     return depth * 8.0 * swift_stieber_exit()[1] / 1.5
 
 
-def rigid_start(lam: float, settings: SolverSettings):
-    """Rigid Swift-Stieber profile at lam on the start mesh: (x, p, theta, h*, c)."""
+def rigid_start(params: Params, settings: SolverSettings):
+    """Rigid Swift-Stieber profile (p_cav = 0) at params.lam on the start mesh:
+    (x, p, theta, h*, c)."""
+    lam = params.lam
     ge, Hs = swift_stieber_exit()
     C = lam * 1.5 / Hs / 8.0
     x = start_mesh(settings.x_hat * math.sqrt(C), settings)
@@ -135,22 +141,31 @@ def rigid_start(lam: float, settings: SolverSettings):
 
 
 def _follow_path(params: Params, lam0: float, path: CavitationContext):
-    """The rigid start at lam0 and the legs to params (module docstring): (mesh, z, params)."""
+    """The rigid start at lam0 and the legs to params (module docstring): (mesh, z, params).
+    With p_cav < 0 the start and the lam leg run at p_cav = 0 and the smooth cylinder's
+    state is then carried to p_cav (:func:`~softlube.numerics.solvers.cavitation_legs.p_cav_leg`) before the pattern is switched on."""
     cav = path.cav
+    p_cav, path.p_cav = path.p_cav, 0.0
     late = params.lam < lam0  # below lam0: the pattern is switched on at the target lam
     if params.beta == 0.0 or late:  # one exit cavity: the exact rows follow the path (tested)
         path.eps = 0.0
-    x, p, th, Hs, c = rigid_start(lam0, path.settings)
     cur = Params(lam0, params.alpha, 0.0, params.phase)
+    x, p, th, Hs, c = rigid_start(cur, path.settings)
     m = make_mesh(x, cur)
     z = pack(p, th, np.full(x.size, Hs), np.interp(m.xm, x, th), c)
     m, z = path.solve(m, z, cur, "cavitation rigid start", cav.path_step_tol)
     m, z = path.remesh(m, z, cur, "cavitation rigid start", cav.path_step_tol)
     if late:
         m, z, cur = continue_leg(path, m, z, cur, "loglam", params.lam)
+    if p_cav != 0.0:
+        # from here on the exact rows with the reformation rows (the exit cavity reforms:
+        # an interior zone, whose flux the plain rows leave free)
+        path.eps, path.cavity_weight = 0.0, 1.0
+        m, z = p_cav_leg(path, m, z, cur, p_cav)
+        m, z = path.remesh(m, z, cur, "cavitation continuation in p_cav", cav.path_step_tol)
     if params.beta != 0.0:
         path.eps = cav.eps_path
-        if late:
+        if late or p_cav != 0.0:
             # the beta leg at the target lam with the exact rows and the reformation rows
             # (eps = 0, the outer loop): with the smoothed plain rows lam = 0.05, alpha =
             # 0.1 stalled at beta = 0.584 (an interior zone's free flux, the front walking)
@@ -167,50 +182,6 @@ def _follow_path(params: Params, lam0: float, path: CavitationContext):
     if params.lam < cur.lam:
         m, z, cur = continue_leg(path, m, z, cur, "loglam", params.lam)
     return m, z, cur
-
-
-def far_field_extension(m, z, params: Params, p_cav: float, left, right):
-    """The state z on its mesh extended by the nodes ``left`` (< x_0) and ``right`` (> x_n),
-    which take the far-field series: p = T(x) on the left (full film), p = max(T(x), p_cav)
-    on the right with theta = h*/h where T < p_cav (the cavity's Couette flux); (mesh, z)."""
-    p, th, H, mm, c = unpack(z)
-    Hs = float(H[0])
-    x_w = np.concatenate([left, m.x, right])
-    mw = make_mesh(x_w, params)
-    nl, nr = left.size, right.size
-    p_l = np.atleast_1d(pressure_tail(left, c, Hs, params)[0])
-    p_r = np.maximum(np.atleast_1d(pressure_tail(right, c, Hs, params)[0]), p_cav)
-    th_r = np.where(p_r > p_cav, 1.0, np.minimum(Hs / (p_r + mw.g[-nr:] - c), 1.0))
-    xm_r = mw.xm[-nr:]
-    pm_r = np.maximum(np.atleast_1d(pressure_tail(xm_r, c, Hs, params)[0]), p_cav)
-    m_r = np.where(pm_r > p_cav, 1.0, np.minimum(Hs / (pm_r + mw.gm[-nr:] - c), 1.0))
-    zw = pack(
-        np.concatenate([p_l, p, p_r]),
-        np.concatenate([np.ones(nl), th, th_r]),
-        np.full(x_w.size, Hs),
-        np.concatenate([np.ones(nl), mm, m_r]),
-        c,
-    )
-    return mw, zw
-
-
-def truncation(path: CavitationContext, m, z, params: Params, step_tol: float):
-    """The far-field truncation estimate of :mod:`softlube.numerics.solvers.truncation` for
-    the cavitation model: the exact state re-solved on the mesh extended to |x| <= w X
-    (w in WIDENS; :func:`far_field_extension`), err(X) = max_w |Q(wX) - Q(X)|/(1 - w^-5)."""
-    x = m.x
-    q = cavitation_forces.scalars(m, z, params, path.p_cav, path.p_rounding)
-    rel = np.zeros(3)
-    it0 = path.iterations
-    for w in WIDENS:
-        right = extension_nodes(x[-1], x[-1] - x[-2], w * x[-1], params)
-        left = -extension_nodes(-x[0], x[1] - x[0], -w * x[0], params)[::-1]
-        mw, zw = far_field_extension(m, z, params, path.p_cav, left, right)
-        mw, zw = exact_on(path, mw, zw, params, "cavitation truncation estimate", step_tol)
-        q_w = cavitation_forces.scalars(mw, zw, params, path.p_cav, path.p_rounding)
-        rel = np.maximum(rel, relative_errors(q, q_w) / (1.0 - w**-ORDER))
-    spent, path.iterations = path.iterations - it0, it0  # the strategy counts them
-    return TruncationEstimate(rel_errors=rel, estimate=float(rel.max()), iterations=spent)
 
 
 def _guards(path: CavitationContext, m, z, params: Params, zones, check: bool) -> None:

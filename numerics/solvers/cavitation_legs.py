@@ -16,13 +16,14 @@ from ..discretisation.cavitation_fronts import flank_ratio, reformation_weights
 from ..discretisation.cavitation_rows import min_film, pack, unpack
 from ..discretisation.mesh import make_mesh
 from ..errors import ConvergenceError, Status
+from ..models.far_field import pressure_tail
 from ..params import Params
 from ..path import PathStep
 from .cavitation_arclength import ArcPoint, arclength_beta, resolve_at_c, tangent
 from .cavitation_context import BudgetSpent, CavitationContext
 from .semismooth import interpolate
 
-__all__ = ["continue_leg", "step_growth"]
+__all__ = ["continue_leg", "p_cav_leg", "projected_to_p_cav", "step_growth"]
 
 log = logging.getLogger(__name__)
 
@@ -304,3 +305,40 @@ def _front_switch_step(path: CavitationContext, m, z, cur: Params, target: float
         return None
     log.info("%s: front switch at x = %.6g, beta %.8g -> %.8g", stage, m.x[j], cur.beta, b_new)
     return mnew, z1, pnew
+
+
+def projected_to_p_cav(m, z, params: Params, p_cav: float):
+    """A converged state at another cavitation pressure carried to p_cav: its cavitated
+    nodes at p = p_cav, and the nodes right of the exit cavity where the far-field series
+    T(x) >= p_cav (the cavity's reformation into the far field, x_r with T(x_r) = p_cav)
+    full film with p = T(x)."""
+    p, th, H, mm, c = unpack(z)
+    cav = th < 1.0 - 1e-9
+    T = np.atleast_1d(pressure_tail(np.where(m.x > 0.0, m.x, 1.0), c, H[0], params)[0])
+    full = (m.x > 0.0) & (T >= p_cav)
+    full &= np.cumsum(~full[::-1])[::-1] == 0  # a run up to the right end
+    full &= cav | (np.cumsum(cav[::-1])[::-1] == 0)  # in or beyond the exit cavity
+    p = np.where(full, T, np.where(cav, p_cav, p))
+    mm = np.where(full[:-1] & full[1:], 1.0, mm)
+    return pack(p, np.where(full, 1.0, th), H, mm, c)
+
+
+def p_cav_leg(path: CavitationContext, m, z, cur: Params, p_cav: float):
+    """From the state at p_cav = 0 to p_cav < 0 on the smooth cylinder at cur: the state
+    projected (:func:`projected_to_p_cav`) and solved with the reformation rows (the exit
+    cavity is an interior zone once it reforms), through p_cav/2 where that fails."""
+    stage = "cavitation continuation in p_cav"
+    for levels in ((p_cav,), (0.5 * p_cav, p_cav)):
+        try:
+            m1, z1 = m, z
+            for q in levels:
+                path.p_cav = q
+                z1 = projected_to_p_cav(m1, z1, cur, q)
+                m1, z1 = path.solve(m1, z1, cur, stage, path.cav.path_step_tol)
+            return m1, z1
+        except BudgetSpent:
+            raise
+        except ConvergenceError as exc:
+            log.info("%s: %s failed (%s)", stage, levels, exc.message)
+            error = exc
+    raise error

@@ -32,7 +32,7 @@ from ..discretisation.cavitation_rows import (
     unpack,
 )
 from ..discretisation.mesh import Mesh, make_mesh
-from ..models.cavitation import cavity_indicator
+from ..models.cavitation import cavity_indicator, wall_drag
 from ..models.far_field import pressure_tail
 from ..models.full_sommerfeld import surface
 from ..params import Params
@@ -297,7 +297,7 @@ def adapted_nodes(
     y, F, P, T = merged(mesh, z, params.lam)
     H, c = unpack(z)[2][0], z[-1]
     h = P + surface(y, params) - c
-    wall = params.lam * (2.0 * T / (3.0 * h) - H / (2.0 * h * h))  # drag integrand
+    wall = wall_drag(h, T, H, params.lam)  # drag integrand
     d4 = np.maximum(meshing.fourth_derivative(y, F), meshing.fourth_derivative(y, wall))
     with np.errstate(divide="ignore"):
         d = np.minimum(
