@@ -65,6 +65,8 @@ def _columns(sol) -> dict[str, np.ndarray]:
     if drag is None or lift is None:  # a Solution built without its cumulative arrays
         raise ValueError("--profile: this solution carries no cumulative drag/lift arrays")
     cols = {"x": sol.x, "p": sol.p, "h": sol.h, "cumulative_drag": drag, "cumulative_lift": lift}
+    if getattr(sol, "theta", None) is not None:  # the cavitation model: the liquid fraction
+        cols["theta"] = sol.theta
     cols = {k: np.asarray(v, dtype=float) for k, v in cols.items()}
     n = cols["x"].size
     if any(v.shape != (n,) for v in cols.values()) or not (
@@ -87,6 +89,9 @@ def write_profile(path: Path, sol, *, version: str) -> None:
         "error_estimate": float(sol.error_estimate),
         "version": version,
     }
+    if hasattr(sol, "p_cav"):  # the cavitation model's cavitation pressure
+        meta["p_cav"] = float(sol.p_cav)
+    names = [*PROFILE_COLUMNS, *(k for k in cols if k not in PROFILE_COLUMNS)]
     path = check_profile_path(str(path))
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
@@ -95,11 +100,11 @@ def write_profile(path: Path, sol, *, version: str) -> None:
                 # column names first (np.genfromtxt(names=True), pandas and spreadsheets
                 # read them), then comment lines, skipped by np.loadtxt/genfromtxt/pandas
                 head = (
-                    f"{','.join(PROFILE_COLUMNS)}\n# units: {UNITS_NOTE}\n"
+                    f"{','.join(names)}\n# units: {UNITS_NOTE}\n"
                     f"# softlube {version}: {json.dumps(meta)}\n"
                 )
                 f.write(head.encode())
-                data = np.column_stack([cols[k] for k in PROFILE_COLUMNS])
+                data = np.column_stack([cols[k] for k in names])
                 np.savetxt(f, data, fmt="%.17g", delimiter=",")
             else:
                 scalars = {k: np.asarray(v) for k, v in meta.items() if k != "params"}

@@ -73,11 +73,50 @@ def with_physical(add_solve_arguments, run_solve):
     def add(ap):
         add_solve_arguments(ap)
         add_arguments(ap)
+        # lam, alpha, beta unset unless given: --physical computes them and refuses them
+        ap.set_defaults(**{k: None for k in _COMPUTED})
+        for action in ap._actions:
+            if action.dest in _COMPUTED:
+                action.help += f" (default: {_solve_defaults()[action.dest]:g})"
 
     def dispatch(a):
-        return run(a) if a.physical else run_solve(a)
+        if a.physical:
+            return run(a)
+        for k, v in _solve_defaults().items():
+            if getattr(a, k) is None:
+                setattr(a, k, v)
+        return run_solve(a)
 
     return add, dispatch
+
+
+#: solve options that --physical computes from the SI inputs, so refuses when given
+_COMPUTED = ("lam", "alpha", "beta")
+
+
+def _solve_defaults() -> dict:
+    from .solve import DEFAULTS
+
+    return {k: DEFAULTS[k] for k in _COMPUTED}
+
+
+def _refuse_ignored(a) -> None:
+    """ValueError (exit 2) naming a flag --physical would ignore: --lam, --alpha, --beta
+    (computed from the SI inputs), the SI flags of the other mode (--store without
+    --speeds, --profile with --speeds) and --p-cav without --model cavitation."""
+    for k in _COMPUTED:
+        if getattr(a, k, None) is not None:
+            raise ValueError(
+                f"--{k} cannot be used with --physical: it is computed from the SI inputs"
+            )
+    if a.speeds is None and a.store is not None:
+        raise ValueError("--store applies with --speeds only")
+    if a.speeds is not None and getattr(a, "profile", None):
+        raise ValueError("--profile cannot be used with --speeds (one profile per solve)")
+    if a.speeds is not None and a.p_cav != 0.0:
+        raise ValueError("--p-cav cannot be used with --speeds (the sweep solves at p_cav = 0)")
+    if a.p_cav != 0.0 and a.model != "cavitation":
+        raise ValueError(f"--p-cav applies to --model cavitation only, got --model {a.model}")
 
 
 def _contact(a, speed):
@@ -104,6 +143,7 @@ def _issues(contact) -> list[str]:
 def run(a) -> int:
     from .sweep import parse_spec
 
+    _refuse_ignored(a)
     if a.speeds is None:
         return _run_one(a, _contact(a, a.si_speed))
     speeds = parse_spec(a.speeds, "--speeds")
@@ -118,7 +158,7 @@ def _run_one(a, contact) -> int:
     for m in issues:
         print(f"softlube: warning: {m}", file=sys.stderr)
     params = contact.params(warn=False)
-    sol = solve(params, tol=a.tol, method=a.method)
+    sol = solve(params, tol=a.tol, method=a.method, model=a.model, p_cav=a.p_cav)
     if getattr(a, "profile", None):
         from .. import __version__
         from .output import check_profile_path, write_profile
@@ -163,6 +203,7 @@ def _run_stribeck(a, contacts) -> int:
         store=a.store,
         tol=a.tol,
         method=a.method,
+        model=a.model,
         workers=1,
         keep_solutions=True,
         progress=False,

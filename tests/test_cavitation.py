@@ -693,3 +693,50 @@ def test_negative_p_cav_is_continuous_as_p_cav_goes_to_zero():
     # the reformation point where the series says (the zone's end is the first full node)
     x_r = (P.lam / (3 * 1e-3)) ** (1 / 3)
     assert abs(s.cavitated_zones[-1][1] - x_r) < 0.05 * x_r
+
+
+_SI = [
+    "--radius", "0.01", "--load", "100", "--viscosity", "0.1", "--speed", "0.2",
+    "--thickness", "1e-4", "--shear-modulus", "1e6", "--poisson", "0.3",
+]  # fmt: skip
+
+
+def test_physical_solve_honours_model_cavitation_and_p_cav(capsys):
+    # `softlube solve --physical ... --model cavitation --p-cav P` solves the cavitation
+    # model at the contact's lam (the same answer as the dimensionless solve there), and
+    # refuses, with exit 2 naming it, a flag it would ignore; a negative value parses
+    # without "=" (--p-cav -1e-3)
+    import json
+
+    from softlube.cli.app import main
+
+    cav = ["--model", "cavitation", "--p-cav", "-1e-3", "--tol", "1e-5", "--json"]
+    assert main(["solve", "--physical", *_SI, *cav]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["model"] == "cavitation" and d["p_cav"] == -1e-3 and d["cavitated_zones"]
+    P = n.Params(d["lam"], d["alpha"], d["beta"], d["phase"])
+    s = n.solve(P, tol=1e-5, model="cavitation", p_cav=-1e-3)
+    assert (s.c, s.h_star, s.mu) == (d["c"], d["h_star"], d["mu"])
+    for flag in (["--lam", "2"], ["--alpha", "0.1"], ["--beta", "1"]):
+        assert main(["solve", "--physical", *_SI, *flag]) == 2
+        assert flag[0] in capsys.readouterr().err
+    assert main(["solve", "--physical", *_SI, "--p-cav", "-1e-3"]) == 2  # full model
+    assert "--p-cav" in capsys.readouterr().err
+
+
+def test_cavitation_profiles_carry_theta_and_p_cav(tmp_path, capsys):
+    from softlube.cli.app import main
+
+    out = tmp_path / "prof.npz"
+    args = ["solve", "--lam", "5", "--beta", "0", "--model", "cavitation", "--tol", "1e-5"]
+    assert main([*args, "--p-cav", "-1e-3", "--profile", str(out)]) == 0
+    z = np.load(out)
+    assert float(z["p_cav"]) == -1e-3
+    theta, h, p = z["theta"], z["h"], z["p"]
+    cav = theta < 1.0
+    # in a cavity p = p_cav and theta h = h* (the Couette flux), elsewhere theta = 1
+    assert cav.any() and np.all(np.abs(p[cav] + 1e-3) < 1e-12)
+    assert np.abs(theta[cav] * h[cav] / float(z["h_star"]) - 1.0).max() < 1e-8
+    csv = tmp_path / "prof.csv"
+    assert main([*args, "--profile", str(csv)]) == 0
+    assert csv.read_text().splitlines()[0].split(",")[-1] == "theta"
