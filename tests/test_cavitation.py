@@ -740,3 +740,7 @@ def test_cavitation_profiles_carry_theta_and_p_cav(tmp_path, capsys):
     csv = tmp_path / "prof.csv"
     assert main([*args, "--profile", str(csv)]) == 0
     assert csv.read_text().splitlines()[0].split(",")[-1] == "theta"
+    import json
+
+    meta = json.loads((tmp_path / "prof.csv.json").read_text())
+    assert meta["p_cav"] == 0.0 and "theta" in meta["columns"]

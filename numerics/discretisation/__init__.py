@@ -2,6 +2,8 @@
 
 mesh
     the nodes, widths, midpoints and the surface g there.
+interval
+    the Hermite-Simpson interval formula, once: midpoint, Simpson row, Hermite load.
 hermite_simpson
     the 4th-order Hermite-Simpson rows of a model, the bordered Jacobian, :class:`System`.
 kernels
@@ -12,6 +14,10 @@ adaptation
     solution-adapted meshes by equidistribution; moving a solution between meshes.
 cavitation_rows
     the Hermite-Simpson rows of the cavitation model (Fischer-Burmeister complementarity).
+cavitation_fronts, cavitation_forces
+    its reformation fronts, zones and mass defects; its forces (split at the fronts).
+compile_notice
+    one line on stderr before numba compiles the kernels.
 forces
     drag, its shear and pressure parts, lift, and their cumulative integrals.
 """

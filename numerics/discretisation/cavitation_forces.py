@@ -9,11 +9,11 @@ import numpy as np
 
 from ..models.cavitation import right_tails, shear_drag, wall_drag
 from ..models.far_field import friction_tail, load_tail, pressure_drag_tail, shear_tail
-from ..models.full_sommerfeld import surface, surface_slope
+from ..models.geometry import surface, surface_slope
 from ..params import Params
 from .cavitation_fronts import front_ratios
 from .cavitation_rows import interval_state, unpack
-from .hermite_simpson import hermite_load
+from .interval import hermite_load
 
 __all__ = ["forces", "reformation_intervals", "scalars"]
 
@@ -90,7 +90,7 @@ def forces(m, z, params: Params, p_cav: float, p_rounding: float):
         -surface_slope(m.xm, params) * v["pm"],
         -surface_slope(m.x[1:], params) * p[1:],
     )
-    lift_i = hermite_load(m, p, v["FL"], v["FR"])
+    lift_i = hermite_load(m.d, p, v["FL"], v["FR"])
     for e, parts in reformation_intervals(m, z, params, p_cav, p_rounding):
         wall_i[e], shear_i[e], pres_i[e], lift_i[e] = parts
     x0, xn = m.x[0], m.x[-1]

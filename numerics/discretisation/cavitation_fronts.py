@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from ..models.cavitation import cavity_indicator
-from ..models.full_sommerfeld import surface_slope
+from ..models.geometry import surface_slope
 from ..params import Params
 from ..settings import CavitationSettings
 from .cavitation_rows import pack, unpack

@@ -7,9 +7,17 @@ branch
 continuation, arclength
     natural-parameter and pseudo-arclength continuation (know no equations).
 strategy
-    the full solver: start, path, retries, refinement, error estimate.
+    the one strategy every full model runs through: start, path, retries, refinement,
+    error estimate -> Solution; a model supplies its hooks (where a new full model plugs in).
+full_hooks
+    the full model's hooks: rigid start, beta and log-lam legs, Richardson, truncation.
 truncation, non_unique
     the far-field truncation estimate; the evidence of a continuum of states.
-cavitation, cavitation_arclength, semismooth
-    the cavitation model's solver, its arclength in beta, its semismooth Newton and meshes.
+cavitation
+    the cavitation model's hooks (Swift-Stieber start, target, refinement, guards).
+cavitation_context, cavitation_legs, cavitation_truncation
+    its fixed-parameter solves (active set, fronts, ladder); its continuation legs in beta,
+    log lam and p_cav; its truncation estimate.
+cavitation_arclength, semismooth
+    its pseudo-arclength in beta; its semismooth Newton and meshes.
 """

@@ -42,6 +42,7 @@ from ..discretisation.hermite_simpson import System, pack, unpack
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..models.model import Model
 from ..params import Params
+from ..reduced.rigid import rigid_gap, rigid_pressure
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 from ..solution import Solution
 from . import strategy
@@ -75,13 +76,9 @@ def start_mesh(X: float, settings: SolverSettings) -> np.ndarray:
 def rigid_start(params: Params, st: SolverSettings, model: Model) -> tuple[System, np.ndarray]:
     """The rigid small-deformation film at params.lam (module docstring): (system, z)."""
     lam = params.lam
-    ac = (math.pi * lam * lam / 128.0) ** (2.0 / 7.0)
-    c = -ac
-    w = math.sqrt(ac)
-    x = start_mesh(half_width(c, 0.0, st.x_hat), st)
-    Xs = x / w
-    p = (lam * ac**-1.5 / 6.0) * (-2.0 * Xs / (1.0 + Xs**2) ** 2)
-    return System.build(x, params, model), pack(p, c, 4.0 * ac / 3.0)
+    ac = rigid_gap(lam)
+    x = start_mesh(half_width(-ac, 0.0, st.x_hat), st)
+    return System.build(x, params, model), pack(rigid_pressure(x, lam, ac), -ac, 4.0 * ac / 3.0)
 
 
 def _follow_path(params: Params, lam0: float, ctx: Context):
