@@ -23,11 +23,11 @@ import numpy as np
 
 from softlube import numerics as n
 from softlube.numerics.discretisation.cavitation_forces import scalars
+from softlube.numerics.discretisation.cavitation_meshes import interpolate
 from softlube.numerics.discretisation.cavitation_rows import pack
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.settings import DEFAULT_SETTINGS
 from softlube.numerics.solvers.cavitation_context import CavitationContext
-from softlube.numerics.solvers.semismooth import interpolate
 
 
 def split(x: np.ndarray, k: int) -> np.ndarray:

@@ -13,7 +13,7 @@ import pytest
 
 from softlube import numerics as n
 from softlube.asymptotics import swift_stieber as ss
-from softlube.numerics.discretisation import cavitation_forces
+from softlube.numerics.discretisation import cavitation_forces, cavitation_meshes
 from softlube.numerics.discretisation import cavitation_rows as cd
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.models import cavitation
@@ -226,7 +226,6 @@ def test_patterned_zones_conserve_mass(patterned):
 def test_a_carried_state_keeps_each_nodes_regime():
     # an exact-looking state with an interior zone (a reformation, where theta jumps to 1)
     # and an exit zone: p > 0 and theta = 1 outside the zones, p = 0 and theta = h*/h inside
-    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(1.0, 0.1, 0.5)
     x = np.linspace(-3.0, 3.0, 61)
@@ -246,7 +245,7 @@ def test_a_carried_state_keeps_each_nodes_regime():
     z = cd.pack(p, th, np.full(x.size, H), thm, c)
     rng = np.random.default_rng(1)
     x_new = np.unique(np.concatenate([x, m.xm, rng.uniform(-3.0, 3.0, 200)]))
-    m2, z2 = cn.interpolate(m, z, P, x_new, regimes=True)
+    m2, z2 = cavitation_meshes.interpolate(m, z, P, x_new, regimes=True)
     p2, th2, _, mm2, c2 = cd.unpack(z2)
     cav2 = th2 < 1.0
     # the complementarity holds exactly, and a cavity carries its Couette flux theta h = h*
@@ -259,7 +258,7 @@ def test_a_carried_state_keeps_each_nodes_regime():
         assert np.array_equal(cav2[k], cs_)
     # linear interpolation of theta across the jump (regimes=False) leaves new nodes with
     # 0.7 < theta < 1 and p > 0 next to the reformation point: what this avoids
-    _, zl = cn.interpolate(m, z, P, x_new)
+    _, zl = cavitation_meshes.interpolate(m, z, P, x_new)
     pl, thl = cd.unpack(zl)[:2]
     assert np.any((thl < 1.0) & (thl > 0.7) & (pl > 1e-3))
 
@@ -602,7 +601,6 @@ def test_a_carried_state_beyond_the_old_ends_takes_the_far_field():
     # theta = h*/h in a ruptured exit), not the log-linear film's constant extrapolation
     # (p = -151 at lam = 7.9e-3, numerics/NOTES.md)
     from softlube.numerics.models.far_field import pressure_tail
-    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(1.0, 0.1, 0.5)
     x = np.linspace(-20.0, 20.0, 401)
@@ -615,7 +613,7 @@ def test_a_carried_state_beyond_the_old_ends_takes_the_far_field():
     z = cd.pack(p, th, np.full(x.size, H), thm, c)
     x_new = np.linspace(-24.0, 24.0, 961)
     for kw in ({"film_linear": True}, {"regimes": True, "film_linear": True}):
-        m2, z2 = cn.interpolate(m, z, P, x_new, **kw)
+        m2, z2 = cavitation_meshes.interpolate(m, z, P, x_new, **kw)
         p2, th2 = cd.unpack(z2)[:2]
         left, right = x_new < -20.0, x_new > 20.0
         T = np.zeros(x_new.size)

@@ -14,8 +14,9 @@ adaptation
     solution-adapted meshes by equidistribution; moving a solution between meshes.
 cavitation_rows
     the Hermite-Simpson rows of the cavitation model (Fischer-Burmeister complementarity).
-cavitation_fronts, cavitation_forces
-    its reformation fronts, zones and mass defects; its forces (split at the fronts).
+cavitation_fronts, cavitation_forces, cavitation_meshes
+    its reformation fronts, zones and mass defects; its forces (split at the fronts); its
+    adapted meshes and the transfer of a state between meshes.
 compile_notice
     one line on stderr before numba compiles the kernels.
 forces

@@ -19,5 +19,5 @@ cavitation_context, cavitation_legs, cavitation_truncation
     its fixed-parameter solves (active set, fronts, ladder); its continuation legs in beta,
     log lam and p_cav; its truncation estimate.
 cavitation_arclength, semismooth
-    its pseudo-arclength in beta; its semismooth Newton and meshes.
+    its pseudo-arclength in beta; its semismooth Newton (the corner rule).
 """

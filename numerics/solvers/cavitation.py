@@ -46,6 +46,7 @@ from ..discretisation.cavitation_fronts import (
     mass_defects,
     moved_fronts,
 )
+from ..discretisation.cavitation_meshes import adapted_nodes, interpolate
 from ..discretisation.cavitation_rows import pack, unpack
 from ..discretisation.mesh import make_mesh
 from ..errors import ConvergenceError, Status
@@ -64,7 +65,6 @@ from .cavitation_context import (
 from .cavitation_legs import continue_leg, p_cav_leg
 from .cavitation_truncation import truncation
 from .full_hooks import start_mesh
-from .semismooth import adapted_nodes, interpolate
 
 __all__ = [
     "CavitationHooks",

@@ -12,12 +12,13 @@ import numpy as np
 
 from ..discretisation.adaptation import pattern_spacing
 from ..discretisation.cavitation_fronts import moved_fronts, reformation_weights
+from ..discretisation.cavitation_meshes import adapted_nodes, interpolate
 from ..discretisation.cavitation_rows import min_film, unpack
 from ..errors import ConvergenceError, Status
 from ..params import Params
 from ..settings import SolverSettings
 from .branch import half_width
-from .semismooth import CavProblem, adapted_nodes, interpolate, newton
+from .semismooth import CavProblem, newton
 
 __all__ = [
     "BudgetSpent",

@@ -13,6 +13,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..discretisation.cavitation_fronts import flank_ratio, reformation_weights
+from ..discretisation.cavitation_meshes import interpolate
 from ..discretisation.cavitation_rows import min_film, pack, unpack
 from ..discretisation.mesh import make_mesh
 from ..errors import ConvergenceError, Status
@@ -21,7 +22,6 @@ from ..params import Params
 from ..path import PathStep
 from .cavitation_arclength import ArcPoint, arclength_beta, resolve_at_c, tangent
 from .cavitation_context import BudgetSpent, CavitationContext
-from .semismooth import interpolate
 
 __all__ = ["continue_leg", "p_cav_leg", "projected_to_p_cav", "step_growth"]
 
