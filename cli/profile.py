@@ -42,6 +42,7 @@ COLUMNS = {
     "h": "film thickness h = p + x^2 + (beta/2) cos(pi x/alpha + phase) - c, in ell^2/(2R)",
     "cumulative_drag": "drag on the cylinder from -inf to x, D(x); mu 2R/ell = (3/4) D(+inf)",
     "cumulative_lift": "lift from -inf to x, L(x) = int p ds; L(+inf) = 4/3",
+    "theta": "liquid fraction theta (the cavitation model; 1 in a full film)",
 }
 SI_COLUMNS = {
     "x_m": "position x [m]",
@@ -50,6 +51,7 @@ SI_COLUMNS = {
     "cumulative_friction_N_per_m": "friction force on the cylinder from -inf to x "
     "[N/m], (3L/4)(ell/2R) D(x)",
     "cumulative_load_N_per_m": "load carried from -inf to x [N/m], (3L/4) L(x)",
+    "theta": "liquid fraction theta (the cavitation model; 1 in a full film)",
 }
 
 
@@ -82,7 +84,7 @@ def profile_columns(sol, scales=None) -> tuple[dict, dict]:
         raise ValueError("--profile: the solution's arrays are not on one set of nodes")
     if scales is None:
         values = (x, p, h, drag, lift)
-        names = tuple(COLUMNS)
+        names = tuple(k for k in COLUMNS if k != "theta")
     else:
         force = 0.75 * scales.load
         values = (
@@ -92,10 +94,13 @@ def profile_columns(sol, scales=None) -> tuple[dict, dict]:
             drag * force * scales.half_length / (2.0 * scales.radius),
             lift * force,
         )
-        names = tuple(SI_COLUMNS)
+        names = tuple(k for k in SI_COLUMNS if k != "theta")
     cols = {k: v for k, v in zip(names, values, strict=True)}
     totals = {k: float(cols[k][-1]) for k in names[3:]}
-    return {k: (v if k not in totals else v[:-1]) for k, v in cols.items()}, totals
+    cols = {k: (v if k not in totals else v[:-1]) for k, v in cols.items()}
+    if getattr(sol, "theta", None) is not None:  # the cavitation model's liquid fraction
+        cols["theta"] = np.asarray(sol.theta, dtype=float)
+    return cols, totals
 
 
 def _metadata(sol, version, columns, totals, extra) -> dict:
@@ -109,6 +114,7 @@ def _metadata(sol, version, columns, totals, extra) -> dict:
         "drag": float(sol.drag),
         "load": float(sol.load),
         "error_estimate": float(sol.error_estimate),
+        **({"p_cav": float(sol.p_cav)} if hasattr(sol, "p_cav") else {}),
         "version": version,
         "columns": columns,
         "totals": totals,
@@ -151,7 +157,9 @@ def write_profile(path, sol, *, version: str, scales=None, extra: dict | None = 
         return [path, sidecar]
     units = "; ".join(f"{k}: {v}" for k, v in meanings.items())
     scalars = {
-        k: np.asarray(meta[k]) for k in ("model", "method", "c", "h_star", "mu", "error_estimate")
+        k: np.asarray(meta[k])
+        for k in ("model", "method", "c", "h_star", "mu", "error_estimate", "p_cav")
+        if k in meta
     }
     _atomic(
         path,

@@ -26,8 +26,8 @@ params, settings, errors, solution, path, relative_error
     the records: parameters, every budget and tolerance, the errors a failed solve raises,
     the result, the path it took; the relative error every comparison uses.
 solve, physical, reference_problems, plotting
-    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets; plots
-    of a solution and of a sweep (``Solution.plot``, matplotlib imported on first use).
+    the public dispatch (the model registry); SI units <-> (lam, alpha, beta); the shared
+    parameter sets; plots of a solution and of a sweep.
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/
