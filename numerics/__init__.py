@@ -9,28 +9,34 @@ lengths in units of ell = (3 L R K/2)^(1/3), heights in ell^2/(2R), pressure in 
 
 Components
 ----------
-Params, Solution, SolvePath, ConvergenceError, NonUniqueSolutionError, SolverSettings
+Params, Solution, SolvePath, ConvergenceError (with its Status), NonUniqueSolutionError,
+SolverSettings
     parameter and result records; the path a solve took; the error a failed solve raises
-    (with diagnostics); every budget and tolerance of the solver.
-solve(params, tol=1e-8, method="newton", *, model="full", start=None, settings=...)
-    the full problem: adaptive Hermite-Simpson + Newton with continuation ("newton"), or
-    scipy's solve_bvp as an independent cross-check ("bvp").
+    (with diagnostics and a status code); every budget and tolerance of the solvers.
+solve(params, tol=1e-8, method="newton", *, model="full", start=None, settings=..., p_cav=0)
+    one point of any model of the registry MODELS (full, cavitation, rigid, homogenised,
+    dry, auto) by any method of METHODS (newton, bvp, shooting).
 dry_contact(alpha, beta, phase=0.0) -> DryContact
     the lam -> 0 dry contact, exact (patch ends by root finding, closed-form integrals).
-reference_problems
-    named parameter sets shared by tests, benchmarks and verification.
 
-Layout (folders are layers; each module has one job; docs/design.md is the design)
----------------------------------------------------------------------------------
+Layout (folders are layers; each module has one job; docs/design.md is the design,
+numerics/NOTES.md the numerical design)
+--------------------------------------------------------------------------------------
 params, settings, errors, solution, path, relative_error
     the records: parameters, every budget and tolerance, the errors a failed solve raises,
     the result, the path it took; the relative error every comparison uses.
-solve, physical, reference_problems
-    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets.
+solve
+    the public entry point: validation, the model registry MODELS, the methods METHODS.
+physical
+    SI units <-> (lam, alpha, beta): the scales of a real contact and dimensional outputs.
+reference_problems
+    named parameter sets shared by tests, benchmarks and verification.
+plotting
+    plots of a solution and of a sweep (matplotlib on first use).
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/
-    meshes, discrete rows and Jacobians, linear solves, forces.
+    meshes, the Hermite-Simpson rows and Jacobians, linear solves, forces, compiled loops.
 solvers/
     Newton, continuation (natural, arclength: where a new continuation parameter goes),
     the strategy, the truncation estimate, non-uniqueness; the cavitation solver.
@@ -38,7 +44,7 @@ crosscheck/
     independent methods for the full model (solve_bvp, shooting, fixed meshes): where a new
     solver method goes.
 reduced/
-    the rigid, homogenised and dry models, the exact dry contact, ``model="auto"``.
+    the rigid, homogenised and dry models solved, the exact dry contact, ``model="auto"``.
 sweeps/
     resumable parameter sweeps on any Executor.
 """

@@ -8,6 +8,8 @@ hermite_simpson
     the 4th-order Hermite-Simpson rows of a model, the bordered Jacobian, :class:`System`.
 kernels
     the compiled (numba) loops of one Newton step of the full model.
+compile_notice
+    one line on stderr before numba compiles those loops (the first solve after an install).
 bordered
     the O(n) bordered tridiagonal solve.
 adaptation
