@@ -11,7 +11,7 @@ the fixed-load equation p' = lam (h - h*)/h^3, h = p + x^2 - c becomes
 
 (i.e. d/dX (H^3 P' - 6 H) = 0). Sign convention: lam > 0 means the coating slides towards +x
 under the fixed cylinder; the pressure is then positive on the inlet side X < 0:
-P_0 = -2X/(1+X^2)^2, H*_0 = 4/3. (DESIGN.md's P_0 = +2X/(1+X^2)^2 is the other direction.)
+P_0 = -2X/(1+X^2)^2, H*_0 = 4/3. (docs/design.md section 1: P_0 = +2X/(1+X^2)^2 is the other direction.)
 
 Forces: drag coefficient D = int [1/H + H P'/2] dX = int [4/H - 3 H*/H^2] dX (shear form of the
 force on the cylinder in the sliding direction), lift coefficient L = (1/Lambda) int P dX. Both

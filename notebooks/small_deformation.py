@@ -37,7 +37,7 @@ for n in range(3):
 
 # %% [markdown]
 # $P_0 = -2X/(1+X^2)^2$ is positive on the inlet side $X<0$ for this sliding direction
-# (DESIGN.md's $+2X/(1+X^2)^2$ is the opposite direction). The $O(\Lambda)$ problem is
+# (docs/design.md section 1: $+2X/(1+X^2)^2$ is the opposite direction). The $O(\Lambda)$ problem is
 # $\partial_X(H_0^3 P_1' + 3H_0^2 P_0 P_0' - 6 P_0) = 0$ (the paper's eq. (lubrication_eta_1)
 # writes $3H_0P_0P_0'$, which is not the linearisation of $H^3P'$; the correct factor is
 # $3H_0^2 P_0 P_0'$).

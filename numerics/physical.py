@@ -1,6 +1,6 @@
 """Physical (SI) units: a real contact -> (lam, alpha, beta) and scales, and back.
 
-The dimensional problem (DESIGN.md section 1): a rigid cylinder of radius R with the pattern
+The dimensional problem (docs/design.md section 1): a rigid cylinder of radius R with the pattern
 (b/2) cos(pi x/a + phase) on its surface, load L per unit length, on a thin Winkler coating
 (thickness l_s, shear modulus G, Poisson ratio nu) sliding at speed v in a liquid of
 viscosity eta:

@@ -66,9 +66,10 @@ def solve_linear(J: Jacobian, rhs: np.ndarray) -> np.ndarray:
         raise np.linalg.LinAlgError(f"singular tridiagonal core (zero pivot {info})")
     Y = core.T
     V = Y[:, m]
-    # the O(N) inner products by einsum, not BLAS: a multi-threaded BLAS dot on a shared
-    # 2-core machine costs ~1000x more than the product itself at N = 1e4
-    # (verification/bench/scaling.py measures it)
+    # the O(N) inner products by einsum, not BLAS: a multi-threaded BLAS dot contending with
+    # other processes on a shared 2-core machine was seen at ~1000x the product itself at
+    # N = 1e4; without contention BLAS is 1.4-2.3x faster, a few microseconds
+    # (verification/bench/scaling.py measures both)
     S = J.d - np.einsum("i,i->", J.l, V)
     if not np.isfinite(S) or S == 0.0:
         raise np.linalg.LinAlgError("singular Schur complement in the bordered solve")

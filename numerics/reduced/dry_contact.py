@@ -1,7 +1,7 @@
 """Dry (lam -> 0) contact of the patterned cylinder on a thin Winkler coating.
 
 In the dry limit the film vanishes wherever the bodies touch (h = 0 there), so the
-dimensionless pressure is given pointwise (DESIGN.md section 1, "Dry contact"):
+dimensionless pressure is given pointwise (docs/design.md section 1, "Dry contact"):
 
     p(x) = max(0, f(x)),     f(x) = c - x^2 - (beta/2) cos(pi x/alpha + phase),
 

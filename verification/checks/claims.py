@@ -1,4 +1,4 @@
-"""The paper's claims (DESIGN.md, claims 1-5) and the errata found so far, one record each.
+"""The paper's claims (docs/design.md section 3) and the errata found so far, one record each.
 
 Each record states the paper's claim, a verdict (confirmed / refuted / refined / not reached)
 and the numbers behind it, taken from the measuring checks (each is run once per process and
@@ -302,7 +302,7 @@ def erratum_h0() -> CheckRecord:
 
 @check("erratum_P0_sign", "full")
 def erratum_p0() -> CheckRecord:
-    """Erratum: P0 = 2X/(1+X^2)^2 in DESIGN.md is for the opposite sliding direction."""
+    """Erratum: P0 = 2X/(1+X^2)^2 (docs/design.md section 1) is the other sliding direction."""
     import numpy as np
 
     from ..solves import solution
@@ -319,7 +319,7 @@ def erratum_p0() -> CheckRecord:
     tol = 10 * Lam  # P = P0 + Lambda P1 + ..., |P1| < 10 on |X| < 5
     return CheckRecord(
         name="erratum_P0_sign",
-        claim="DESIGN.md: P0 = 2X/(1+X^2)^2 (paper's sliding direction)",
+        claim="docs/design.md section 1: P0 = 2X/(1+X^2)^2 (paper's sliding direction)",
         expected="softlube (coating toward +x): P0 = -2X/(1+X^2)^2",
         expected_value=0.0,
         measured=dev,

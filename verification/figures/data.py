@@ -225,7 +225,7 @@ def mu_beta(ctx) -> FigureData:
         "linear in beta and, at lam = 0.05, as large as the beta^2 part for "
         "beta ~ 0.01 (so the raw mu - mu0 is not ~ beta^2 there); the symmetry "
         "(beta, phase) -> (-beta, phase + pi) only makes it vanish as alpha -> 0 "
-        "(DESIGN.md claim 2); the paper's inset does not separate the two"
+        "(docs/design.md section 3, claim 2); the paper's inset does not separate the two"
     )
     meta = {
         "lams": list(BETA_LAMS),
