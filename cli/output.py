@@ -34,7 +34,7 @@ MEANINGS = {
     "method": "numerical method",
     "c": "penetration depth, in ell^2/(2R)",
     "h_star": "film height where p' = 0, in ell^2/(2R)",
-    "mu": "friction coefficient rescaled, mu 2R/ell (the coefficient itself is (ell/2R) x this)",
+    "mu": "friction coefficient, rescaled: mu 2R/ell (F/L itself is ell/2R times this)",
     "load": "int p dx, in 3L/4 (the fixed load is 4/3)",
     "drag": "drag, 4/3 mu 2R/ell (wall form, under the error estimate)",
     "drag_shear": "shear part of the drag on the cylinder (not under the error estimate)",

@@ -128,9 +128,10 @@ class ConvergenceError(RuntimeError):
 class NonUniqueSolutionError(ConvergenceError):
     """No isolated steady state: the fixed-parameter Jacobian is singular to machine
     precision along the solution branch (a continuum of steady states, e.g. an open gap
-    trapped between sealed films whose pressure the steady equations do not fix).
+    trapped between sealed films whose pressure the steady equations do not fix). Besides
+    :class:`ConvergenceError`'s attributes it carries:
 
-    Attributes (besides :class:`ConvergenceError`'s)
+    Attributes
     ----------
     evidence : dict
         ``sigma_min`` (the two smallest singular values of the Jacobian at the last

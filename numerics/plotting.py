@@ -287,7 +287,11 @@ def plot_sweep(rows, ax=None, *, x="lam", y="mu"):
         ax.set_yscale("log")
     ax.set_xlabel(_AXIS_LABEL.get(x, x))
     ax.set_ylabel(_AXIS_LABEL.get(y, y))
-    fixed = [rf"${_SYMBOL[k]} = {rows[0][k]:.4g}$" for k in _SYMBOL if k != x and k not in varying]
+    fixed = [
+        rf"${_SYMBOL[k]} = {rows[0][k]:.4g}$"
+        for k in _SYMBOL
+        if k != x and k not in varying and not (k == "phase" and rows[0][k] == 0.0)
+    ]
     if fixed and rows:
         ax.set_title(", ".join(fixed), fontsize=9)
     if ax.get_legend_handles_labels()[0]:
