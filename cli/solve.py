@@ -13,7 +13,7 @@ import logging
 
 from .output import PROFILE_FORMATS, check_profile_path, format_table, json_line, write_profile
 
-__all__ = ["DEFAULTS", "add_arguments", "run"]
+__all__ = ["DEFAULTS", "add_arguments", "run", "sensitivity_table"]
 
 log = logging.getLogger(__name__)
 
@@ -111,6 +111,14 @@ def add_arguments(ap) -> None:
         "instead of a table",
     )
     ap.add_argument(
+        "--sensitivities",
+        action="store_true",
+        help="also the exact derivatives dQ/dtheta of Q = c, h_star, mu, drag, lift in "
+        "theta = lam, alpha, beta, phase, with their error estimates (JSON fields "
+        '"sensitivities" and "sensitivity_errors"); --model full or cavitation, --method '
+        "newton",
+    )
+    ap.add_argument(
         "--profile",
         metavar="FILE",
         default=None,
@@ -147,6 +155,11 @@ def run(a) -> int:
     from .. import numerics as n
 
     profile = check_profile_path(a.profile) if a.profile is not None else None
+    if a.sensitivities and (a.model not in ("full", "cavitation") or a.method != "newton"):
+        raise ValueError(
+            "--sensitivities needs --model full or cavitation with --method newton, got "
+            f"--model {a.model} --method {a.method}"
+        )
     params = n.Params(a.lam, a.alpha, a.beta, a.phase)
     log.info(
         "solving lam=%g alpha=%g beta=%g phase=%g (method %s, tol %g)",
@@ -177,10 +190,31 @@ def run(a) -> int:
         write_profile(profile, sol, version=__version__)
         log.info("profile (%d nodes) written to %s", sol.x.size, profile)
     d = sol.to_dict()
+    sens = sol.sensitivities().to_dict() if a.sensitivities else {}
+    d.update(sens)
     if a.json:
         print(json_line(d))
     else:
         print(format_table([(k, d[k]) for k in TABLE_KEYS]))
+        if sens:
+            print(sensitivity_table(sens))
         for note in sol.notes:
             print(f"note  {note}")
     return 0
+
+
+def sensitivity_table(sens: dict) -> str:
+    """dQ/dtheta as a table: one row per Q, one column per theta, each "value +- error"."""
+    values, errors = sens["sensitivities"], sens["sensitivity_errors"]
+    thetas = list(next(iter(values.values())))
+    w = 25
+    head = "d/d".ljust(8) + "".join(f"{t:>{w}}" for t in thetas)
+    rows = [head]
+    for q, row in values.items():
+        cells = []
+        for t in thetas:
+            e = errors[q][t]
+            cell = f"{row[t]:.6g}" + ("" if e is None else f" +- {e:.1e}")
+            cells.append(f"{cell:>{w}}")
+        rows.append(q.ljust(8) + "".join(cells))
+    return "\n".join(rows)

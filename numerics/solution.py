@@ -93,6 +93,18 @@ class Solution:
         L(+inf) = load = 4/3, the right tail beyond the last node not being in the array."""
         return self.x, self.cumulative_lift_values
 
+    def sensitivities(self, *, estimate: bool = True):
+        """dQ/dtheta for Q in (c, h_star, mu, drag, lift), theta in (lam, alpha, beta,
+        phase), exact for the discrete solution (implicit-function theorem on the converged
+        Newton system), each with an error estimate from the same Richardson pair and
+        far-field widening as the values: a frozen
+        :class:`~softlube.numerics.solvers.sensitivities.Sensitivities`
+        (``estimate=False`` skips the estimate's re-solves). Models "full" and
+        "cavitation", method "newton"."""
+        from .solvers.sensitivities import sensitivities
+
+        return sensitivities(self, estimate=estimate)
+
     def to_dict(self) -> dict:
         """JSON-serialisable scalars (parameters, model, method, results, diagnostics)."""
         from .. import __version__
