@@ -156,7 +156,7 @@ def _fixed_mesh_fd(system, z, theta, h):
 def test_discrete_sensitivities_are_the_derivative_of_the_discrete_solution(point_solution):
     """On a fixed mesh the IFT derivative is exact: fixed-mesh re-solves agree to their own
     difference error."""
-    system, z = solution_system(point_solution)
+    system, z, _ = solution_system(point_solution)
     S = discrete_sensitivities(system, z)
     for j, theta in enumerate(THETAS):
         fd, err = _fixed_mesh_fd(system, z, theta, 1e-5 if theta == "alpha" else 1e-4)
@@ -329,7 +329,7 @@ def test_box_sample_discrete_derivatives_and_lift(params):
     and the lift's derivative vanishes (the load row holds it at 4/3)."""
     s = n.solve(params, tol=1e-6)
     S = s.sensitivities(estimate=False)
-    system, z = solution_system(s)
+    system, z, _ = solution_system(s)
     for theta in ("lam", "beta", "phase"):
         fd, err = _fixed_mesh_fd(system, z, theta, 1e-5 * max(1.0, abs(getattr(params, theta))))
         j = THETAS.index(theta)
@@ -353,3 +353,30 @@ def test_sensitivities_record_and_refusals(point_solution):
     rigid = n.solve(n.Params(50.0, 0.1, 0.0), tol=1e-4, model="rigid")
     with pytest.raises(ValueError, match="model 'full'"):
         rigid.sensitivities()
+
+
+# ------------------------------------------------------------------ the critical beta
+def test_critical_beta_by_newton_on_the_exact_derivative():
+    """lam = 2, alpha = 0.1: the root of the exact d mu/d beta is a maximum of mu, and the
+    root from solves at tol 1e-8 agrees with the one at tol 1e-10 within its estimate."""
+    from softlube.numerics.friction_extrema import critical_beta
+
+    r = critical_beta(2.0, 0.1, (1.5, 2.0), tol=1e-8)
+    tight = critical_beta(2.0, 0.1, (1.5, 2.0), tol=1e-10)
+    assert abs(r.beta - tight.beta) <= r.error + tight.error, (r.beta, tight.beta, r.error)
+    assert r.error < 1e-6 and tight.error < r.error and r.slope < 0
+    for db in (-0.02, 0.02):  # a maximum: mu - mu_max ~ slope db^2/2 = -6e-5 here
+        assert n.solve(n.Params(2.0, 0.1, r.beta + db), tol=1e-10).mu < tight.mu
+    with pytest.raises(ValueError, match="does not change sign"):
+        critical_beta(2.0, 0.1, (2.0, 3.0), tol=1e-6)
+
+
+def test_beta_smooth_again_by_newton():
+    """beta_0 at lam = 2: mu(beta_0) = mu(0) within the two solves' estimates."""
+    from softlube.numerics.friction_extrema import beta_smooth_again
+
+    r = beta_smooth_again(2.0, 0.1, (4.0, 6.0), tol=1e-8)
+    mu0 = n.solve(n.Params(2.0, 0.1, 0.0), tol=1e-11).mu
+    at = n.solve(n.Params(2.0, 0.1, r.beta), tol=1e-11).mu
+    assert abs(at - mu0) <= 3 * abs(r.slope) * r.error, (at - mu0, r.error)
+    assert r.mu0 == pytest.approx(mu0, rel=1e-7) and r.slope < 0

@@ -86,8 +86,8 @@ def interval_partials(
     p, c, H = unpack(z)
     v = interval_values(mesh, p, c, H, lam, model)
     d = mesh.d
-    gL = surface_partials(mesh.x[:-1], params)
-    gR = surface_partials(mesh.x[1:], params)
+    g_nodes = surface_partials(mesh.x, params)
+    gL, gR = g_nodes[:, :-1], g_nodes[:, 1:]
     gm = surface_partials(mesh.xm, params)
     FL = v["FhL"] * gL
     FR = v["FhR"] * gR

@@ -64,6 +64,9 @@ __all__ = [
 ]
 
 QUANTITIES = ("c", "h_star", "mu", "drag", "lift")
+#: largest residual max-norm of a returned solution's state taken as converged as it is
+#: (the solver stops at a scaled step <= 1e-11; its residuals are then ~1e-14)
+CONVERGED_RESIDUAL = 1e-11
 
 
 @dataclass(frozen=True)
@@ -134,12 +137,14 @@ def _index(names, name) -> int:
         raise ValueError(f"must be one of {', '.join(names)}, got {name!r}") from None
 
 
-def discrete_sensitivities(system: System, z: np.ndarray) -> np.ndarray:
+def discrete_sensitivities(system: System, z: np.ndarray, J=None) -> np.ndarray:
     """dQ/dtheta, shape (5, 4), of the discrete solution z of ``system`` (converged:
-    F(z) = 0 to the solver's step tolerance). Raises ConvergenceError when the Jacobian is
-    singular there (a fold or a continuum of states: no derivative)."""
+    F(z) = 0 to the solver's step tolerance; ``J`` its Jacobian there, if at hand). Raises
+    ConvergenceError when the Jacobian is singular there (a fold or a continuum of states:
+    no derivative)."""
     mesh, params, model = system.mesh, system.params, system.model
-    _, J = system.residual(z)
+    if J is None:
+        _, J = system.residual(z)
     ip = interval_partials(mesh, z, params, model)
     Ft = residual_partials(mesh, z, params, model, ip=ip)
     try:
@@ -168,14 +173,28 @@ def _pattern_nodes(x: np.ndarray, alpha: float, n_pattern: int) -> np.ndarray:
     return np.concatenate([*pieces, x[-1:]])
 
 
-def _resolve(system: System, z_guess: np.ndarray, settings: SolverSettings, stage: str):
-    res = newton(system, z_guess, step_tol=settings.newton_step_tol, stage=stage, settings=settings)
-    return res.z
+def _converge(system: System, z: np.ndarray, settings: SolverSettings, stage: str):
+    """(z, J): the state converged from a guess within Newton's quadratic range (nodal
+    values of a solution on the coarsening or the widened domain, which differ from that
+    mesh's solution by the mesh or truncation error) and the Jacobian there. A scaled step
+    s below sqrt(step_tol) leaves an error ~ s^2 < step_tol: one undamped step; a guess
+    further off gets the damped Newton iteration."""
+    r, J = system.residual(z)
+    if np.all(np.isfinite(r)):
+        dz = system.solve(J, -r)
+        if system.step_size(dz, z) < math.sqrt(settings.newton_step_tol):
+            z = z + dz
+            if system.admissible(z):
+                return z, system.residual(z)[1]
+    z = newton(system, z, step_tol=settings.newton_step_tol, stage=stage, settings=settings).z
+    return z, system.residual(z)[1]
 
 
 def solution_system(solution, settings: SolverSettings = DEFAULT_SETTINGS):
-    """(system, z): the solution's discrete problem and its state, re-converged on the
-    solution's nodes (on the pattern-floor subdivision of them at beta = 0)."""
+    """(system, z, J): the solution's discrete problem, its state and the Jacobian there.
+    The solver's state is converged to its step tolerance on its nodes (the residual is
+    checked); at beta = 0 the state is re-converged on the pattern-floor subdivision of
+    the nodes."""
     params = solution.params
     z = pack(np.asarray(solution.p, dtype=float), float(solution.c), float(solution.h_star))
     system = System.build(np.asarray(solution.x, dtype=float), params, FULL_SOMMERFELD)
@@ -183,8 +202,11 @@ def solution_system(solution, settings: SolverSettings = DEFAULT_SETTINGS):
     if params.beta == 0.0 and x_pat.size > system.mesh.x.size:
         target = system.on(x_pat)
         z = interpolate_solution(system, z, x_pat, target=target)
-        system = target
-    return system, _resolve(system, z, settings, "sensitivities")
+        return (target, *_converge(target, z, settings, "sensitivities"))
+    r, J = system.residual(z)
+    if not np.abs(r).max() <= CONVERGED_RESIDUAL:
+        return (system, *_converge(system, z, settings, "sensitivities"))
+    return system, z, J
 
 
 def _wide(system: System, z: np.ndarray, w: float) -> tuple[System, np.ndarray]:
@@ -209,13 +231,14 @@ def _estimate(system, z, S, settings):
     xc = system.mesh.x[::2]  # the solver's Richardson pair (strategy.solve_newton)
     coarse = system.on(xc)
     zc = interpolate_solution(system, z, xc)
-    zc = _resolve(coarse, zc, settings, "sensitivities: Richardson coarse mesh")
-    mesh_err = np.abs(S - discrete_sensitivities(coarse, zc)) / 15.0
+    zc, Jc = _converge(coarse, zc, settings, "sensitivities: Richardson coarse mesh")
+    mesh_err = np.abs(S - discrete_sensitivities(coarse, zc, Jc)) / 15.0
     trunc = np.zeros_like(S)
     for w in WIDENS:
         wide, zg = _wide(system, z, w)
-        zw = _resolve(wide, zg, settings, "sensitivities: truncation estimate")
-        trunc = np.maximum(trunc, np.abs(discrete_sensitivities(wide, zw) - S) / (1.0 - w**-ORDER))
+        zw, Jw = _converge(wide, zg, settings, "sensitivities: truncation estimate")
+        Sw = discrete_sensitivities(wide, zw, Jw)
+        trunc = np.maximum(trunc, np.abs(Sw - S) / (1.0 - w**-ORDER))
     return mesh_err, trunc
 
 
@@ -240,8 +263,8 @@ def sensitivities(
             f"Hermite-Simpson system); got model {solution.model!r}, method {solution.method!r}"
         )
     check_model(FULL_SOMMERFELD)
-    system, z = solution_system(solution, settings)
-    S = discrete_sensitivities(system, z)
+    system, z, J = solution_system(solution, settings)
+    S = discrete_sensitivities(system, z, J)
     notes = []
     if system.mesh.x.size != np.size(solution.x):
         notes.append(

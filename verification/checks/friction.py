@@ -10,8 +10,9 @@ large-beta small-lam law and the paper's large-lam semi-analytic law.
 - At any lam, the full mu(alpha) against ``solve(..., model="homogenised")`` (the two-scale
   Reynolds equation with closed-form period averages, whose own estimate E(alpha) ~ alpha^2
   says where it holds): the rate inside its regime, and where the regime begins.
-- mu(beta) at lam = 0.05, 0.2, 0.5, 2 (alpha = 0.1): the critical beta is the root of
-  d mu/d beta (central differences, brentq) and beta_0 the root of mu(beta) - mu(0).
+- mu(beta) at lam = 0.05, 0.2, 0.5, 2 (alpha = 0.1): the critical beta is the root of the
+  exact d mu/d beta and beta_0 the root of mu(beta) - mu(0), both by Newton with error
+  estimates (:mod:`softlube.numerics.friction_extrema`).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from scipy.optimize import brentq
 
 from ...asymptotics import finite_ahat, homogenised_coefficients, semi_analytic_law
 from ...numerics import Params, solve
+from ...numerics.friction_extrema import beta_smooth_again, critical_beta
 from ..derived import constant
 from ..records import CheckRecord
 from ..registry import check
@@ -241,32 +243,42 @@ def alpha_limit_homogenised() -> CheckRecord:
 
 FRICTION_LAMS = (0.05, 0.2, 0.5, 2.0)
 FRICTION_BETAS = (0.0, 0.125, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)
-FRICTION_TOL, FD_STEP = 1e-8, 0.01
+FRICTION_TOL = 1e-8
 
 
 def _mu(lam, beta):
     return solution(lam, 0.1, beta, tol=FRICTION_TOL).mu
 
 
+@functools.cache
 def friction_curve(lam: float) -> dict:
-    """mu(beta) scan, the critical beta (root of d mu/d beta) and beta_0 (mu = mu(0))."""
+    """mu(beta) scan at alpha = 0.1, the critical beta (root of the exact d mu/d beta) and
+    beta_0 (mu = mu(0)), each by Newton on the exact sensitivities with an error estimate
+    (:mod:`softlube.numerics.friction_extrema`), bracketed by the scan. Cached: the
+    figures (``verification.figures.data.mu_beta``) and the claims read the same numbers."""
     mus = [_mu(lam, b) for b in FRICTION_BETAS]
     i = int(np.argmax(mus))
     out = {"lam": lam, "betas": list(FRICTION_BETAS), "mu": mus, "mu0": mus[0]}
     if 0 < i < len(mus) - 1:
-
-        def dmu(b):
-            return (_mu(lam, b + FD_STEP) - _mu(lam, b - FD_STEP)) / (2 * FD_STEP)
-
-        # d mu/d beta vanishes at beta = 0 by parity (up to the tiny odd part): keep the
-        # bracket off 0
-        lo = max(FRICTION_BETAS[i - 1], 0.05)
-        bc = brentq(dmu, lo, FRICTION_BETAS[i + 1], xtol=1e-4)
-        out.update(beta_critical=bc, mu_max=_mu(lam, bc))
+        # d mu/d beta vanishes at beta = 0 by parity (up to the tiny odd part): the bracket
+        # starts at the scan point below the maximum, never at 0
+        lo = max(FRICTION_BETAS[i - 1], FRICTION_BETAS[1])
+        peak = critical_beta(lam, 0.1, (lo, FRICTION_BETAS[i + 1]), tol=FRICTION_TOL)
+        out.update(
+            beta_critical=peak.beta,
+            beta_critical_error=peak.error,
+            mu_max=peak.mu,
+            critical=peak.to_dict(),
+        )
         j = next((k for k in range(i + 1, len(mus)) if mus[k] < mus[0]), None)
         if j is not None:
-            out["beta_smooth_again"] = brentq(
-                lambda b: _mu(lam, b) - mus[0], FRICTION_BETAS[j - 1], FRICTION_BETAS[j], xtol=1e-4
+            back = beta_smooth_again(
+                lam, 0.1, (FRICTION_BETAS[j - 1], FRICTION_BETAS[j]), tol=FRICTION_TOL
+            )
+            out.update(
+                beta_smooth_again=back.beta,
+                beta_smooth_again_error=back.error,
+                smooth_again=back.to_dict(),
             )
     return out
 
@@ -277,6 +289,8 @@ def nonmonotonic_friction() -> CheckRecord:
     curves = [friction_curve(lam) for lam in FRICTION_LAMS]
     peaked = [c for c in curves if "beta_critical" in c]
     below = [c for c in curves if "beta_smooth_again" in c]
+    errors = [c.get(k) for c in curves for k in ("beta_critical_error", "beta_smooth_again_error")]
+    worst = max((e for e in errors if e is not None), default=math.nan)
     return CheckRecord(
         name="nonmonotonic_friction",
         claim="alpha = 0.1: mu(beta) rises with beta, peaks at a critical beta(lam) and falls below "
@@ -286,14 +300,19 @@ def nonmonotonic_friction() -> CheckRecord:
         measured=float(len(peaked) + len(below)),
         tolerance=None,
         why=(
-            f"roots located by brentq to 1e-4 in beta; d mu/d beta by central differences "
-            f"(step {FD_STEP}) of solves at tol {FRICTION_TOL:g} (derivative error ~ tol/step)"
+            "critical beta: Newton (secant on the exact d mu/d beta from the implicit-function "
+            "theorem) to d mu/d beta = 0; beta_0: Newton on mu - mu0 with the exact d mu/d beta; "
+            f"solves at tol {FRICTION_TOL:g}; each root's error estimate is the estimated error "
+            "of its function (the sensitivity's estimate, or mu's and mu0's) over the slope there, "
+            f"plus the last Newton step: at most {worst:.1e} in beta"
         ),
         passed=len(peaked) == len(curves) and len(below) == len(curves),
         evidence={
             "curves": curves,
             "beta_critical": {c["lam"]: c.get("beta_critical") for c in curves},
+            "beta_critical_error": {c["lam"]: c.get("beta_critical_error") for c in curves},
             "beta_smooth_again": {c["lam"]: c.get("beta_smooth_again") for c in curves},
+            "beta_smooth_again_error": {c["lam"]: c.get("beta_smooth_again_error") for c in curves},
         },
     )
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from ...numerics import Params, dry_contact
 from ...numerics.sweeps.sweep import sweep
+from ..checks.friction import friction_curve
 
 __all__ = ["FigureData", "constant", "large_lambda_law"]
 
@@ -181,7 +182,8 @@ def mu_beta(ctx) -> FigureData:
         h0 = next(r["h_star"] for r in rows if r["lam"] == lam and r["beta"] == 0.0)
         bs = np.array([b for b in BETA_GRID if b in mu])
         ms = np.array([mu[b] for b in bs])
-        crit[lam] = _peak(bs, ms)
+        fc = friction_curve(lam)  # the claims' numbers: Newton on the exact d mu/d beta
+        crit[lam] = (fc["beta_critical"], fc["mu_max"]) if "beta_critical" in fc else _peak(bs, ms)
         sb = [b for b in BETA_SMALL if b in mu and -b in mu]
         even = [(mu[b] + mu[-b]) / 2 - mu0 for b in sb]
         odd = [(mu[b] - mu[-b]) / 2 for b in sb]
