@@ -21,8 +21,9 @@ verification
 The names a user needs first are re-exported here: :class:`Params`, :func:`solve`,
 :class:`Solution`, :class:`ConvergenceError` (and its :class:`NonUniqueSolutionError`),
 :func:`dry_contact`, :class:`DryContact`, :func:`sweep` (resumable parameter sweeps,
-:mod:`softlube.numerics.sweeps.sweep`) and the module :mod:`physical` (SI units <-> lam, alpha,
-beta; :mod:`softlube.numerics.physical`).
+:mod:`softlube.numerics.sweeps.sweep`), :func:`fit` (contact parameters from a measured
+Stribeck curve, :mod:`softlube.numerics.fit`; imported on first use) and the module
+:mod:`physical` (SI units <-> lam, alpha, beta; :mod:`softlube.numerics.physical`).
 """
 
 __version__ = "0.2.0"
@@ -58,6 +59,7 @@ __all__ = [
     "__version__",
     "asymptotics",
     "dry_contact",
+    "fit",
     "numerics",
     "physical",
     "solve",
@@ -69,4 +71,6 @@ __all__ = [
 def __getattr__(name: str):
     if name in _LAZY:
         return importlib.import_module(f".{name}", __name__)
+    if name == "fit":  # resolved on first use
+        return importlib.import_module(".numerics.fit", __name__).fit
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -7,6 +7,7 @@
     softlube dry --alpha A --beta B [--phase F] [--json]
     softlube constants [--ahat A] [--json]
     softlube bench [--quick] [--suite work-precision|scaling|stability|all] [--out DIR] [--json]
+    softlube fit DATA.csv --params CONTACT.json --fit NAME[,NAME] [--model M] [--json] [--plot FILE]
     softlube --version
 
 Exit codes: 0 success; 2 invalid input (one line naming the parameter, no traceback);
@@ -32,6 +33,7 @@ from typing import NamedTuple
 
 from . import bench as cli_bench
 from . import figures as cli_figures
+from . import fit as cli_fit
 from . import physical as cli_physical
 from . import solve as cli_solve
 from . import sweep as cli_sweep
@@ -210,6 +212,7 @@ COMMANDS: tuple[Command, ...] = (
     Command(
         "verify", verify_cli.HELP, verify_cli.DESCRIPTION, verify_cli.add_arguments, verify_cli.run
     ),
+    Command("fit", cli_fit.HELP, cli_fit.DESCRIPTION, cli_fit.add_arguments, cli_fit.run),
     Command(
         "bench",
         "benchmarks: work-precision, scaling, stability map",

@@ -59,8 +59,10 @@ __all__ = [
     "THETAS",
     "Sensitivities",
     "discrete_sensitivities",
+    "quantity_sensitivities",
     "sensitivities",
     "solution_system",
+    "state_sensitivities",
 ]
 
 QUANTITIES = ("c", "h_star", "mu", "drag", "lift")
@@ -137,28 +139,40 @@ def _index(names, name) -> int:
         raise ValueError(f"must be one of {', '.join(names)}, got {name!r}") from None
 
 
-def discrete_sensitivities(system: System, z: np.ndarray, J=None) -> np.ndarray:
-    """dQ/dtheta, shape (5, 4), of the discrete solution z of ``system`` (converged:
-    F(z) = 0 to the solver's step tolerance; ``J`` its Jacobian there, if at hand). Raises
-    ConvergenceError when the Jacobian is singular there (a fold or a continuum of states:
-    no derivative)."""
+def state_sensitivities(system: System, z: np.ndarray, J=None):
+    """(dz/dtheta, shape (len(z), 4); the interval partials), dz/dtheta = -F_z^-1 F_theta
+    at the converged state z of ``system`` (``J`` its Jacobian there, if at hand). Raises
+    ConvergenceError when the Jacobian is singular there (a fold or a continuum of
+    states: no derivative)."""
     mesh, params, model = system.mesh, system.params, system.model
     if J is None:
         _, J = system.residual(z)
     ip = interval_partials(mesh, z, params, model)
     Ft = residual_partials(mesh, z, params, model, ip=ip)
     try:
-        dz = -system.solve(J, Ft)
+        return -system.solve(J, Ft), ip
     except np.linalg.LinAlgError as exc:
         raise ConvergenceError(
             f"singular Jacobian at the solution: no parameter derivative ({exc})",
             params=params.to_dict(),
             stage="sensitivities",
         ) from None
+
+
+def quantity_sensitivities(system: System, z: np.ndarray, dz: np.ndarray, ip) -> np.ndarray:
+    """dQ/dtheta, shape (5, 4), Q in :data:`QUANTITIES`, from dz/dtheta."""
+    mesh, params, model = system.mesh, system.params, system.model
     gz, gt = drag_linearisation(mesh, z, params, model, ip=ip)
     lz, lt = lift_linearisation(mesh, z, params, model, ip=ip)
     dD = gz @ dz + gt
     return np.array([dz[-1], dz[1], 0.75 * dD, dD, lz @ dz + lt])
+
+
+def discrete_sensitivities(system: System, z: np.ndarray, J=None) -> np.ndarray:
+    """dQ/dtheta, shape (5, 4), of the discrete solution z of ``system`` (converged:
+    F(z) = 0 to the solver's step tolerance; ``J`` its Jacobian there, if at hand)."""
+    dz, ip = state_sensitivities(system, z, J)
+    return quantity_sensitivities(system, z, dz, ip)
 
 
 def _pattern_nodes(x: np.ndarray, alpha: float, n_pattern: int) -> np.ndarray:
