@@ -16,7 +16,8 @@ import json
 import math
 from pathlib import Path
 
-from .output import json_line
+from .names import FIT_MODELS, FIT_NAMES
+from .output import add_figure_arguments, json_line, plot_target, save_figure
 
 __all__ = ["DESCRIPTION", "HELP", "add_arguments", "run"]
 
@@ -37,13 +38,10 @@ amplitude, wavelength, phase optional for a smooth cylinder). In the Winkler coa
 thickness, shear_modulus and poisson enter only through K = l_s (1 - 2 nu)/(2 G (1 - nu)):
 fit at most one of them."""
 
-PLOT_FORMATS = (".png", ".pdf", ".svg")
 COLUMNS = ("speed", "mu", "mu_err")
 
 
 def add_arguments(ap) -> None:
-    from ..numerics.fit.parametrisation import CONTACT_NAMES
-
     ap.add_argument("data", metavar="DATA.csv", help="the measured curve: speed, mu[, mu_err]")
     ap.add_argument(
         "--params",
@@ -56,12 +54,12 @@ def add_arguments(ap) -> None:
         "--fit",
         required=True,
         metavar="NAME[,NAME]",
-        help=f"the names to fit, comma-separated: any of {', '.join(CONTACT_NAMES)}",
+        help=f"the names to fit, comma-separated: any of {', '.join(FIT_NAMES)}",
     )
     ap.add_argument(
         "--model",
         default="full",
-        choices=("full", "cavitation"),
+        choices=FIT_MODELS,
         help="full: full Sommerfeld (negative pressures kept); cavitation: mass-conserving "
         "cavitation",
     )
@@ -84,8 +82,9 @@ def add_arguments(ap) -> None:
         "--plot",
         default=None,
         metavar="FILE",
-        help=f"also plot data, fitted curve and residuals ({', '.join(PLOT_FORMATS)} by extension)",
+        help="also plot data, fitted curve and residuals (.png, .pdf or .svg; needs matplotlib)",
     )
+    add_figure_arguments(ap, per_file=True)
 
 
 def read_data(path: str) -> dict:
@@ -135,19 +134,16 @@ def read_contact(path: str) -> dict:
     return d
 
 
-def _check_plot(path):
-    if path is None:
-        return None
-    p = Path(path)
-    if p.suffix.lower() not in PLOT_FORMATS:
-        raise ValueError(f"--plot must end in {', '.join(PLOT_FORMATS)}, got {path!r}")
-    if not p.parent.exists():
-        raise ValueError(f"--plot: directory {str(p.parent)!r} does not exist")
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        raise ValueError("--plot needs matplotlib (pip install 'softlube[plots]')") from None
-    return p
+def _check_plot(a):
+    target = plot_target(a)
+    if target is not None:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise ValueError("--plot needs matplotlib: pip install 'softlube[plots]'") from None
+        if not target.path.parent.exists():
+            raise ValueError(f"--plot: directory {str(target.path.parent)!r} does not exist")
+    return target
 
 
 def run(a) -> int:
@@ -155,7 +151,7 @@ def run(a) -> int:
     from ..numerics.solve import _check_tol
 
     _check_tol(a.tol)
-    plot = _check_plot(a.plot)
+    plot = _check_plot(a)
     data = read_data(a.data)
     contact = read_contact(a.params)
     res = fit(
@@ -169,9 +165,12 @@ def run(a) -> int:
         grid=a.grid,
     )
     if plot is not None:
-        from .fit_plot import plot_fit
+        from ..numerics.fit.plot import plot_fit
+        from .plots import new_figure
 
-        plot_fit(res, plot)
+        fig, axes = new_figure(2, 2.4)
+        plot_fit(res, axes)
+        save_figure(fig, plot.path, fmt=plot.format, dpi=plot.dpi)
     if a.json:
         print(json_line(res.to_dict()))
     else:

@@ -273,7 +273,7 @@ def test_cli_fit_json_and_plot(tmp_path, capsys):
         ("speed,friction", [], SMOOTH, "unknown column 'friction'"),
         ("speed", [], SMOOTH, "missing column 'mu'"),
         ("speed,mu,mu_err", ["--fit", "thickness,shear_modulus"], SMOOTH, "compliance K"),
-        ("speed,mu,mu_err", ["--plot", "out.gif"], SMOOTH, "--plot must end in"),
+        ("speed,mu,mu_err", ["--plot", "out.gif"], SMOOTH, "--plot must end in .png, .pdf, .svg"),
         ("speed,mu,mu_err", [], {**SMOOTH, "colour": 1}, "unknown name 'colour'"),
     ],
 )
@@ -287,3 +287,22 @@ def test_cli_fit_bad_input_exit_2(tmp_path, capsys, header, argv_extra, contact,
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert match in err and "\n" not in err
+
+
+def test_cli_fit_lists_are_the_library_lists_and_help_loads_no_numerics():
+    import subprocess
+    import sys
+
+    from softlube.cli import names
+    from softlube.numerics.fit import CONTACT_NAMES
+    from softlube.numerics.fit.inputs import MODELS
+
+    assert names.FIT_NAMES == CONTACT_NAMES and names.FIT_MODELS == MODELS
+    probe = (
+        "import sys; from softlube.cli import main\n"
+        "try:\n    main(['fit', '--help'])\nexcept SystemExit:\n    pass\n"
+        "print([m for m in sys.modules if m.split('.')[0] in ('numpy', 'scipy', 'numba')"
+        " or m.startswith('softlube.numerics')], file=sys.stderr)"
+    )
+    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert "--params" in r.stdout and r.stderr.strip().splitlines()[-1] == "[]"

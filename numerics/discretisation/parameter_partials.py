@@ -31,7 +31,8 @@ from ..models import far_field_partials as ffp
 from ..models.full_sommerfeld import FULL_SOMMERFELD
 from ..models.model import Model
 from ..params import Params
-from .hermite_simpson import compiled, interval_values, unpack
+from .hermite_simpson import compiled, unpack
+from .interval import interval_values
 from .mesh import Mesh
 
 __all__ = ["IntervalPartials", "interval_partials", "residual_partials", "surface_partials"]
@@ -54,7 +55,7 @@ def surface_partials(x: np.ndarray, params: Params) -> np.ndarray:
 
 @dataclass(frozen=True)
 class IntervalPartials:
-    """Interval values ``v`` (:func:`~softlube.numerics.discretisation.hermite_simpson.interval_values`)
+    """Interval values ``v`` (:func:`~softlube.numerics.discretisation.interval.interval_values`)
     and the theta-partials of the film at the left node, midpoint and right node of every
     interval, and of the fluxes: each an ndarray of shape (4, n)."""
 
@@ -84,7 +85,7 @@ def interval_partials(
     check_model(model)
     lam = params.lam
     p, c, H = unpack(z)
-    v = interval_values(mesh, p, c, H, lam, model)
+    v = interval_values(mesh, p, c, H, params, model)
     d = mesh.d
     g_nodes = surface_partials(mesh.x, params)
     gL, gR = g_nodes[:, :-1], g_nodes[:, 1:]

@@ -7,10 +7,25 @@ with the exact sensitivities of every point, after a global stage (the landscape
 convex), and returns a :class:`FitResult` (values, standard errors, 95% intervals,
 chi2, correlations, the distinct minima found, every point against the model).
 
-Modules: ``inputs`` (checks, identifiability), ``parametrisation`` (fit variables and the
-chain rule to lam, alpha, beta, phase), ``stribeck`` (one continuation line and its
-Jacobian), ``intervals`` (Jacobian and profile-likelihood intervals), ``fitting`` (the
-global stage and the polish), ``result`` (the record).
+Layout (each module has one job)
+--------------------------------
+inputs
+    every check of the inputs before any solve, identifiability included.
+parametrisation
+    the fit variables, the chain rule to (ell/2R, lam/v, alpha, beta, phase), what a
+    friction curve can separate.
+stribeck
+    the model of a curve: one continuation line and its exact Jacobian.
+fitting
+    the global stage, the local polish and the record.
+intervals
+    Jacobian and profile-likelihood intervals.
+summary
+    each fitted value with its interval, the correlations, the warnings, the points.
+result
+    the frozen records.
+plot
+    the figure of a fit on given matplotlib Axes.
 """
 
 from .fitting import fit

@@ -33,17 +33,16 @@ from scipy.optimize import least_squares
 
 from ..errors import ConvergenceError
 from ..settings import DEFAULT_SETTINGS, SolverSettings
-from . import intervals
+from . import intervals, summary
 from .inputs import check_inputs
-from .parametrisation import to_value, to_variable, value_derivative
-from .result import FitResult, FittedValue, Minimum
+from .parametrisation import to_value, to_variable
+from .result import FitResult, Minimum
 from .stribeck import StribeckModel
 
 __all__ = ["GRID_SPAN", "fit"]
 
 #: the global grid spans +- this in each fit variable (ln value; phase in rad; logit 2 nu)
 GRID_SPAN = {"log": 0.46, "phase": 1.0, "poisson": 0.5}
-STRONG_CORRELATION = 0.95
 SAME_MINIMUM = 1e-3  # two polished minima closer than this in every fit variable are one
 POLISH = {"method": "trf", "ftol": 1e-10, "xtol": 1e-8, "gtol": 1e-10, "max_nfev": 40}
 PROFILE_POLISH = {**POLISH, "max_nfev": 15}  # the other variables at one profile point
@@ -207,96 +206,29 @@ def fit(
             "points fail at the optimum: " + "; ".join(f"speed {v:g}: {m}" for v, m in ev.failures),
             stage="fit: optimum",
         )
-    return _record(data, obj, line, u, best, minima, chi2_grid, shape, points, t0, tol)
+    return _record(data, obj, line, u, best, minima, chi2_grid, shape, t0, tol)
 
 
-def _record(data, obj, line, u, best, minima, chi2_grid, shape, points, t0, tol) -> FitResult:
+def _record(data, obj, line, u, best, minima, chi2_grid, shape, t0, tol) -> FitResult:
     names = data.names
     ev = line.evaluate(u)
     r = obj.residuals(u)
     chi2 = float(r @ r)
     dof = data.mu.size - len(names)
     scale = chi2 / dof if not data.weighted else 1.0
-    Jw = ev.jacobian / (data.mu_err if data.weighted else np.ones(data.mu.size))[:, None]
+    Jw = ev.jacobian / obj.sigma[:, None]
     cov = intervals.covariance(Jw, scale)
-    q = intervals.quantile(data.weighted, dof)
 
     def profile_at(j, value, guess):
         if len(names) == 1:
             return obj.chi2(np.array([value]))
         return 2 * _polish(obj, guess, fixed=(j, value)).cost
 
-    fitted, warnings = {}, []
-    for j, name in enumerate(names):
-        if not np.all(np.isfinite(cov)):
-            lo, hi, kind, ratios = math.nan, math.nan, "none", (math.nan, math.nan)
-            warnings.append(f"{name}: singular Jacobian at the optimum, no interval")
-        else:
-            lo, hi, kind, ratios = intervals.interval(
-                j, u, cov, q, scale, chi2, obj.chi2, profile_at
-            )
-        sd = math.sqrt(cov[j, j]) if np.isfinite(cov[j, j]) else math.nan
-        fitted[name] = FittedValue(
-            name=name,
-            value=to_value(name, float(u[j])),
-            stderr=value_derivative(name, float(u[j])) * sd,
-            ci95=tuple(
-                None if v is None or not math.isfinite(v) else to_value(name, v) for v in (lo, hi)
-            ),
-            interval=kind,
-            quadratic_ratio=tuple(float(x) for x in ratios),
-        )
-    converged = bool(best.status > 0)
-    if any(r < 0 for f in fitted.values() for r in f.quadratic_ratio):
-        converged = False
-        warnings.append(
-            "chi2 is lower at an end of a Jacobian interval than at the optimum: the polish "
-            "stopped at a discontinuity of the model, not at a minimum (a fold of the "
-            "Stribeck curve crossing a measured speed)"
-        )
-    folds = [float(v) for v, s in zip(data.speeds, ev.solutions, strict=True) if s.path.folds]
-    if folds:
-        warnings.append(
-            "the model's Stribeck curve passes a fold (two steady states) at speed "
-            + ", ".join(f"{v:.4g}" for v in folds)
-            + " m/s: the points slower than a fold are on the branch reached by decreasing "
-            "the speed"
-        )
-    sd = np.sqrt(np.diag(cov))
-    corr = cov / np.outer(sd, sd)
-    correlation = {
-        a: {b: float(corr[i, k]) for k, b in enumerate(names)} for i, a in enumerate(names)
-    }
-    for i, k in itertools.combinations(range(len(names)), 2):
-        if abs(corr[i, k]) > STRONG_CORRELATION:
-            warnings.append(
-                f"{names[i]} and {names[k]} are strongly correlated (r = {corr[i, k]:+.3f}): "
-                "the data constrain a combination of them better than either"
-            )
-    if not data.weighted:
-        warnings.append(
-            "no mu_err: unweighted fit; the noise is estimated from the residuals "
-            f"(standard deviation {math.sqrt(scale):.3g}) and the intervals use Student's t"
-        )
-    if len(minima) > 1:
-        warnings.append(
-            f"{len(minima)} distinct minima (chi2 "
-            + ", ".join(f"{m.chi2:.4g}" for m in minima)
-            + "): the best is reported"
-        )
-    pts = []
-    for i, v in enumerate(data.speeds):
-        row = {
-            "speed": float(v),
-            "mu": float(data.mu[i]),
-            "mu_model": float(ev.mu[i]),
-            "residual": float(data.mu[i] - ev.mu[i]),
-            "error_estimate": float(ev.error_estimates[i]),
-        }
-        if data.weighted:
-            row["mu_err"] = float(data.mu_err[i])
-            row["normalised_residual"] = row["residual"] / row["mu_err"]
-        pts.append(row)
+    fitted, warnings = summary.fitted_values(
+        names, u, cov, intervals.quantile(data.weighted, dof), scale, chi2, obj.chi2, profile_at
+    )
+    converged = bool(best.status > 0) and summary.is_minimum(fitted)
+    correlation, more = summary.diagnostics(data, ev, cov, fitted, minima, scale)
     return FitResult(
         fitted=fitted,
         chi2=chi2,
@@ -306,7 +238,7 @@ def _record(data, obj, line, u, best, minima, chi2_grid, shape, points, t0, tol)
         converged=converged,
         iterations=int(best.njev or 0),
         wall_s=time.perf_counter() - t0,
-        points=tuple(pts),
+        points=summary.points(data, ev),
         weighted=data.weighted,
         minima=tuple(minima),
         global_stage={
@@ -315,7 +247,7 @@ def _record(data, obj, line, u, best, minima, chi2_grid, shape, points, t0, tol)
             "chi2": [float(c) for c in chi2_grid],
             "polished_starts": sum(m.starts for m in minima),
         },
-        warnings=tuple(warnings),
+        warnings=tuple(warnings + more),
         model=line.model,
         tol=tol,
         contact=line.values_at(u),

@@ -55,7 +55,7 @@ import numpy as np
 from ..errors import ConvergenceError
 from ..params import Params
 from ..settings import DEFAULT_SETTINGS, SolverSettings
-from ..solve import METHODS, MODELS, OWN_SOLVER_MODELS, TOL_RANGE, solve
+from ..solve import METHODS, MODELS, TOL_RANGE, solve
 from .store import SweepStore, point_key
 
 __all__ = ["Grid", "InlineExecutor", "SweepResult", "load_dataframe", "load_records", "sweep"]
@@ -121,6 +121,19 @@ class SweepResult:
     def to_dataframe(self):
         """The rows as a pandas DataFrame (requires pandas)."""
         return _dataframe(self.rows())
+
+    def plot(self, ax=None, *, x: str | None = None, y: str = "mu"):
+        """``y`` (a result scalar: mu, c, h_star, h_min, ...) against ``x`` (default: the
+        first of lam, alpha, beta, phase that varies) with one line per value of
+        the other parameters (:func:`softlube.numerics.plotting.plot_sweep`: log axes for
+        lam and for a positive y spanning more than a decade, failed points marked).
+        Returns the matplotlib Axes; ``ax=None`` makes a new figure."""
+        from ..plotting import plot_sweep
+
+        rows = self.rows()
+        if x is None:
+            x = next((k for k in _AXES if len({r[k] for r in rows}) > 1), "lam")
+        return plot_sweep(rows, ax, x=x, y=y)
 
 
 def _flatten(rec: dict) -> dict:
@@ -333,7 +346,7 @@ def sweep(
         raise ValueError(f"along must be 'lam' or 'beta', got {along!r}")
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    models = [*MODELS, *OWN_SOLVER_MODELS]
+    models = [name for name, spec in MODELS.items() if not spec.reduced]
     if model not in models:
         raise ValueError(f"model must be one of {', '.join(models)}, got {model!r}")
     if not isinstance(settings, SolverSettings):
