@@ -41,6 +41,13 @@ reduced/
     the rigid, homogenised and dry models, the exact dry contact, ``model="auto"``.
 sweeps/
     resumable parameter sweeps on any Executor.
+friction_extrema
+    the critical beta (peak of mu(beta)) and beta_0 (mu = mu0) by Newton on the exact
+    sensitivities, with error estimates.
+fit/
+    contact parameters from a measured Stribeck curve (``softlube.fit``).
+plotting
+    plots of a solution and of a sweep on given matplotlib Axes.
 """
 
 from .errors import ConvergenceError, NonUniqueSolutionError, Status

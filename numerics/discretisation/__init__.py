@@ -16,4 +16,9 @@ cavitation_rows
     the Hermite-Simpson rows of the cavitation model (Fischer-Burmeister complementarity).
 forces
     drag, its shear and pressure parts, lift, and their cumulative integrals.
+parameter_partials, force_partials
+    the rows' exact partials in (lam, alpha, beta, phase); the drag and lift quadratures
+    linearised in the state and the parameters (the sensitivities).
+compile_notice
+    one line on stderr before numba compiles the loops (the first solve after an install).
 """

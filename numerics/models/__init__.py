@@ -11,6 +11,8 @@ geometry
     the cylinder's surface g(x) and g'(x), and the smooth cylinder x^2 alone.
 far_field
     the far-field (|x| -> infinity) series that close the truncated domain.
+far_field_partials
+    the partials of those series in (lam, alpha, beta, phase) (the sensitivities' tails).
 full_sommerfeld
     Reynolds + Winkler + load balance with negative pressures kept (the default model).
 homogenised

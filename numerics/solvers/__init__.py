@@ -10,6 +10,8 @@ strategy
     the full solver: start, path, retries, refinement, error estimate.
 truncation, non_unique
     the far-field truncation estimate; the evidence of a continuum of states.
+sensitivities
+    exact dQ/dtheta of a converged solution (implicit-function theorem) with error estimates.
 cavitation, cavitation_arclength, semismooth
     the cavitation model's solver, its arclength in beta, its semismooth Newton and meshes.
 """
