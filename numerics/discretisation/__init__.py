@@ -16,11 +16,12 @@ adaptation
     solution-adapted meshes by equidistribution; moving a solution between meshes.
 cavitation_rows
     the Hermite-Simpson rows of the cavitation model (Fischer-Burmeister complementarity).
+cavitation_fronts, cavitation_forces, cavitation_meshes
+    its reformation fronts, zones and mass defects; its forces (split at the fronts); its
+    adapted meshes and the transfer of a state between meshes.
 forces
     drag, its shear and pressure parts, lift, and their cumulative integrals.
 parameter_partials, force_partials
     the rows' exact partials in (lam, alpha, beta, phase); the drag and lift quadratures
     linearised in the state and the parameters (the sensitivities).
-compile_notice
-    one line on stderr before numba compiles the loops (the first solve after an install).
 """
