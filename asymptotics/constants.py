@@ -7,13 +7,15 @@ estimate of the absolute error.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import importlib.metadata
 import json
-import math
 import os
+import stat
 import sys
+import tempfile
 from pathlib import Path
 
 import sympy as sp
@@ -116,9 +118,19 @@ def _base_table() -> dict:
 # ---------------------------------------------------------------------------- disk cache
 # A cache file is an envelope {"schema", "version", "key", "sha256", "table"}; it is served
 # only if every field matches what this code would write (sha256 of the canonical JSON of
-# the table). Anything else (edited, truncated, another version's file, a bare table) is
-# rebuilt and overwritten, never served.
+# the table). Anything else (edited, truncated, another version's file, a bare table, a
+# directory or FIFO at its path) is rebuilt and overwritten, never served. The checksum
+# detects corruption, not forgery: it is not keyed, so a table rewritten on purpose with a
+# matching checksum is served. A key would not change that: a secret kept beside the cache
+# is readable by whoever can write the cache, and there is no place out of that user's
+# reach (whoever can write the cache directory can change what softlube reads).
 CACHE_SCHEMA = "softlube.constants_table/1"
+# ahat of the finite-pattern entries: the quadrature of L2_ahat changes by < 1e-13 under
+# refinement up to ahat = 40 and returns nan from ahat ~ 50 (its window |X| <= 60 then holds
+# about one period); the closed forms of D1, L1, D2_ahat raise (mpmath ZeroDivisionError) at
+# ahat = 1e-100; below 1e-6 nothing is left to resolve (D1, L1 underflow to 0 below ahat ~
+# 0.005, D2_ahat and L2_ahat are within O(ahat^2) < 1e-11 of their ahat -> 0 limits)
+AHAT_RANGE = (1e-6, 10.0)
 CACHE_ENV = "SOFTLUBE_CACHE_DIR"
 FIRST_RUN_SECONDS = 10  # measured 5.4-7.7 s wall for `softlube constants` on a shared 2-core box
 _ENTRY_FIELDS = {"exact", "value", "description", "accuracy"}
@@ -186,10 +198,12 @@ def _read_cache(path: Path, ahat: float | None) -> tuple[dict | None, str]:
     """(table, "") if ``path`` holds exactly what this code writes for ahat, else
     (None, why not)."""
     try:
+        if not stat.S_ISREG(os.stat(path).st_mode):  # a directory, a FIFO (would block)
+            return None, "not a regular file"
         env = json.loads(path.read_text())
     except FileNotFoundError:
         return None, ""
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError, RecursionError) as exc:  # a symlink loop, deep nesting
         return None, f"unreadable ({type(exc).__name__})"
     if not isinstance(env, dict) or env.get("schema") != CACHE_SCHEMA:
         return None, "not a softlube cache envelope"
@@ -210,14 +224,20 @@ def _read_cache(path: Path, ahat: float | None) -> tuple[dict | None, str]:
 
 
 def _write_cache(path: Path, table: dict, ahat: float | None) -> None:
-    """Write the envelope atomically (temp file + rename); a read-only cache is skipped."""
+    """Write the envelope atomically: a new temporary file (O_EXCL, random name: a planted
+    file or symlink is never followed) renamed over ``path``; a cache that cannot be written
+    (read-only, full, not a directory) is skipped."""
+    tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(json.dumps(_envelope(table, ahat)))
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        with os.fdopen(fd, "w") as fh:
+            fh.write(json.dumps(_envelope(table, ahat)))
         os.replace(tmp, path)
     except OSError:
-        pass
+        if tmp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
 
 
 def _announce(path: Path | None, why: str) -> None:
@@ -242,14 +262,20 @@ def constants_table(ahat: float | None = None) -> dict[str, dict]:
     the change under grid refinement (or the series remainder).
 
     Results are cached on disk (see :func:`cache_dir`; keyed by the source of this package and
-    ahat, written atomically, checksummed: a file that is not exactly what this code wrote is
-    rebuilt, never served). The first call derives everything (about ten seconds) and says so
-    in one line on stderr.
+    ahat, written atomically, checksummed against corruption: a torn, truncated or hand-edited
+    file is rebuilt, never served; the checksum is not a signature, see the notes above
+    CACHE_SCHEMA). The first call derives everything (about ten seconds) and says so in one
+    line on stderr. ``ahat`` must lie in AHAT_RANGE = [1e-6, 10] (ValueError otherwise).
     """
     if ahat is not None:
+        lo, hi = AHAT_RANGE
+        try:
+            ok = not isinstance(ahat, (bool, str)) and lo <= float(ahat) <= hi
+        except (TypeError, ValueError):
+            ok = False
+        if not ok:
+            raise ValueError(f"ahat must be a number in [{lo:g}, {hi:g}], got {ahat!r}")
         ahat = float(ahat)
-        if not (ahat > 0 and math.isfinite(ahat)):
-            raise ValueError(f"ahat must be a finite number > 0, got {ahat}")
     path = cache_path(ahat)
     why = ""
     if path is not None:

@@ -13,7 +13,12 @@ Exit codes: 0 success; 2 invalid input (one line naming the parameter, no traceb
 3 failure to converge (one line with the diagnostics); 4 no unique steady state
 (``NonUniqueSolutionError``, a ``ConvergenceError``); 141 (128 + SIGPIPE) when the reader of
 stdout goes away early, as for any Unix filter (``softlube | head -1`` ends quietly);
-130 (128 + SIGINT) on Ctrl-C, one line, no traceback.
+130 (128 + SIGINT) on Ctrl-C and 143 (128 + SIGTERM) on SIGTERM, one line, no traceback,
+no live child process (a sweep stops its workers); 1 when writing fails (a full disk, or
+stdout on /dev/full), one line. Options that would be ignored (:mod:`softlube.cli.refusals`)
+and outputs that cannot be written (:mod:`softlube.cli.paths`) are refused with exit code 2
+before any work. numpy's RuntimeWarnings (overflow, invalid value) are not shown (``-vv``
+shows them): a result that is not finite is refused by the library, never returned.
 
 Adding a subcommand is one entry in :data:`COMMANDS`: its name, one-line help, description,
 a function adding its arguments to an ``argparse`` parser, and a handler ``run(args) -> int``
@@ -24,9 +29,13 @@ maps them to exit codes). Every subcommand gets ``-v/--verbose``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import os
+import signal
 import sys
+import threading
+import warnings
 from collections.abc import Callable
 from typing import NamedTuple
 
@@ -37,6 +46,8 @@ from . import solve as cli_solve
 from . import sweep as cli_sweep
 from . import verify as verify_cli
 from .output import format_table, json_line
+from .paths import check_outputs
+from .refusals import refuse_ignored
 
 __all__ = [
     "COMMANDS",
@@ -45,7 +56,9 @@ __all__ = [
     "EXIT_NOCONV",
     "EXIT_NONUNIQUE",
     "EXIT_OK",
+    "EXIT_TERMINATED",
     "EXIT_USAGE",
+    "EXIT_WRITE_FAILED",
     "Command",
     "main",
 ]
@@ -53,6 +66,8 @@ __all__ = [
 EXIT_OK, EXIT_USAGE, EXIT_NOCONV, EXIT_NONUNIQUE = 0, 2, 3, 4
 EXIT_BROKEN_PIPE = 128 + 13  # what a shell reports for a filter killed by SIGPIPE
 EXIT_INTERRUPTED = 128 + 2  # ... and for one stopped by Ctrl-C (SIGINT)
+EXIT_TERMINATED = 128 + 15  # ... and by SIGTERM
+EXIT_WRITE_FAILED = 1  # an output (a file, stdout) could not be written
 
 DEFAULT_COMMAND = "solve"
 LOG_FORMAT = "%(asctime)s %(levelname)s %(name)s: %(message)s"
@@ -145,7 +160,7 @@ def _constants_arguments(ap) -> None:
         default=None,
         metavar="A",
         help="also the finite-pattern coefficients D1, L1, D2_ahat, L2_ahat at "
-        "this pattern scale ahat = alpha/|c|^(1/2); any finite ahat > 0 "
+        "this pattern scale ahat = alpha/|c|^(1/2); ahat in [1e-6, 10] "
         "(without it: only the ahat -> 0 constants)",
     )
     ap.add_argument(
@@ -159,9 +174,7 @@ def _constants_arguments(ap) -> None:
 def _constants_run(a) -> int:
     from ..asymptotics import constants_table
 
-    if a.ahat is not None and not (0 < a.ahat < float("inf")):
-        raise ValueError(f"ahat must be a finite number > 0, got {a.ahat!r}")
-    table = constants_table(a.ahat)
+    table = constants_table(a.ahat)  # ValueError for an ahat outside AHAT_RANGE
     if a.json:
         print(json_line(table))
     else:
@@ -220,9 +233,10 @@ COMMANDS: tuple[Command, ...] = (
 )
 
 _EPILOG = """\
-exit codes: 0 ok; 2 invalid input (one line naming the parameter); 3 no convergence (one line
-with the diagnostics); 4 no unique steady state (NonUniqueSolutionError); 141 stdout closed
-early by its reader (e.g. `softlube | head -1`); 130 interrupted (Ctrl-C).
+exit codes: 0 ok; 2 invalid input, an option that would be ignored or an output that cannot be
+written (one line naming it); 3 no convergence (one line with the diagnostics); 4 no unique
+steady state (NonUniqueSolutionError); 1 a write failed (a full disk); 141 stdout closed
+early by its reader (e.g. `softlube | head -1`); 130 interrupted (Ctrl-C); 143 terminated.
 Units: the toolkit's dimensionless variables; mu is the rescaled friction coefficient mu 2R/ell."""
 
 
@@ -317,7 +331,11 @@ def _report_failure(a, exc) -> int:
         code, what = EXIT_NOCONV, "no convergence"
     print(f"softlube: {what}: {exc}".replace("\n", " "), file=sys.stderr)
     if getattr(a, "json", False):
-        asked = {k: getattr(a, k) for k in ("lam", "alpha", "beta", "phase") if hasattr(a, k)}
+        asked = {
+            k: getattr(a, k)
+            for k in ("lam", "alpha", "beta", "phase")
+            if getattr(a, k, None) is not None
+        }
         print(
             json_line(
                 {
@@ -338,6 +356,10 @@ def _dispatch(argv: list[str]) -> int:
     a = _build_parser().parse_args(_with_default_command(argv))
     undo_logging = _configure_logging(a.verbose)
     try:
+        if a.verbose < 2:  # numpy's overflow/invalid-value chatter is not for users
+            warnings.simplefilter("ignore", RuntimeWarning)
+        refuse_ignored(a)  # an option the run would not use: exit 2 before any work
+        check_outputs(a)  # an output that cannot be written: exit 2 before any work
         return a._run(a)
     except ValueError as exc:  # invalid input: one line naming the parameter
         print(f"softlube: error: {exc}".replace("\n", " "), file=sys.stderr)
@@ -348,22 +370,68 @@ def _dispatch(argv: list[str]) -> int:
         undo_logging()
 
 
+class Terminated(BaseException):
+    """SIGTERM, raised in the main thread (like KeyboardInterrupt for SIGINT), so that
+    ``finally`` blocks run: a sweep stops its workers, temporaries are removed."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated
+
+
+@contextlib.contextmanager
+def _sigterm_raises():
+    """While running, SIGTERM raises :class:`Terminated` (only the main thread can set a
+    handler; elsewhere, e.g. main() called from a thread, the handler is left alone)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGTERM, _raise_terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+def _silence_stdout() -> None:
+    """Point stdout at devnull, so that the interpreter's final flush of what could not be
+    written does not raise again at exit."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+
+
+def _stdout_fails() -> bool:
+    try:
+        sys.stdout.flush()
+    except OSError:
+        return True
+    return False
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit code (``SystemExit`` from --help/--version and
     usage errors propagates, as argparse does)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        code = _dispatch(argv)
-        sys.stdout.flush()  # a closed pipe shows up here, not at interpreter exit
+        with _sigterm_raises(), warnings.catch_warnings():
+            code = _dispatch(argv)
+            sys.stdout.flush()  # a closed pipe shows up here, not at interpreter exit
     except BrokenPipeError:
-        # the reader went away (`softlube | head -1`): stop quietly; point stdout at devnull so
-        # that the interpreter's final flush does not raise again.
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        # the reader went away (`softlube | head -1`): stop quietly
+        _silence_stdout()
         return EXIT_BROKEN_PIPE
     except KeyboardInterrupt:  # Ctrl-C: one line, the shell's code for SIGINT, no traceback
         print("softlube: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except Terminated:
+        print("softlube: terminated", file=sys.stderr)
+        return EXIT_TERMINATED
+    except OSError as exc:  # a write failed: a full disk, stdout on /dev/full
+        if _stdout_fails():
+            _silence_stdout()
+        where = f" ({exc.filename})" if exc.filename else " (stdout)"
+        print(f"softlube: error: cannot write{where}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_WRITE_FAILED
     return code
 
 

@@ -14,10 +14,11 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from pathlib import Path
 
 import numpy as np
+
+from ..numerics.files import open_atomic
 
 __all__ = [
     "PROFILE_COLUMNS",
@@ -88,9 +89,8 @@ def write_profile(path: Path, sol, *, version: str) -> None:
         "version": version,
     }
     path = check_profile_path(str(path))
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
-        with open(tmp, "wb") as f:
+        with open_atomic(path, "wb") as f:
             if path.suffix.lower() == ".csv":
                 # column names first (np.genfromtxt(names=True), pandas and spreadsheets
                 # read them), then comment lines, skipped by np.loadtxt/genfromtxt/pandas
@@ -110,9 +110,7 @@ def write_profile(path: Path, sol, *, version: str) -> None:
                     params=np.asarray(json.dumps(meta["params"])),
                     units=np.asarray(UNITS_NOTE),
                 )
-        os.replace(tmp, path)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise ValueError(f"--profile: cannot write {str(path)!r}: {exc.strerror or exc}") from None
 
 

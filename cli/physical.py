@@ -17,7 +17,7 @@ import warnings
 
 from .output import json_line
 
-__all__ = ["add_arguments", "run", "with_physical"]
+__all__ = ["SI_OPTIONS", "add_arguments", "run", "with_physical"]
 
 _QUANTITIES = (
     ("radius", "cylinder radius R [m]"),
@@ -29,6 +29,14 @@ _QUANTITIES = (
     ("poisson", "coating Poisson ratio nu, in [0, 0.5)"),
     ("amplitude", "pattern cosine amplitude b/2 [m] (default 0: smooth)"),
     ("wavelength", "pattern wavelength 2a [m] (needed with --amplitude)"),
+)
+
+
+#: (argparse dest, option) of every option that only --physical reads
+SI_OPTIONS = (
+    *((f"si_{name}", f"--{name.replace('_', '-')}") for name, _ in _QUANTITIES),
+    ("speeds", "--speeds"),
+    ("store", "--store"),
 )
 
 
@@ -102,8 +110,10 @@ def _issues(contact) -> list[str]:
 
 
 def run(a) -> int:
+    from .solve import fill_defaults
     from .sweep import parse_spec
 
+    fill_defaults(a, ("phase", "tol", "method"))  # lam, alpha, beta come from the contact
     if a.speeds is None:
         return _run_one(a, _contact(a, a.si_speed))
     speeds = parse_spec(a.speeds, "--speeds")

@@ -13,7 +13,7 @@ import logging
 
 from .output import PROFILE_FORMATS, check_profile_path, format_table, json_line, write_profile
 
-__all__ = ["DEFAULTS", "add_arguments", "run"]
+__all__ = ["DEFAULTS", "add_arguments", "fill_defaults", "run"]
 
 log = logging.getLogger(__name__)
 
@@ -40,39 +40,42 @@ def add_arguments(ap) -> None:
     ap.add_argument(
         "--lam",
         type=float,
-        default=DEFAULTS["lam"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="L",
-        help="speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0",
+        help=f"speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0 (default: {DEFAULTS['lam']:g})",
     )
     ap.add_argument(
         "--alpha",
         type=float,
-        default=DEFAULTS["alpha"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="A",
-        help="pattern half-wavelength a/ell; any finite alpha > 0",
+        help="pattern half-wavelength a/ell; any finite alpha > 0 "
+        f"(default: {DEFAULTS['alpha']:g})",
     )
     ap.add_argument(
         "--beta",
         type=float,
-        default=DEFAULTS["beta"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="B",
         help="pattern amplitude 2Rb/ell^2; any finite real (beta < 0 is the "
-        "pattern shifted by half a period)",
+        f"pattern shifted by half a period) (default: {DEFAULTS['beta']:g})",
     )
     ap.add_argument(
         "--phase",
         type=float,
-        default=DEFAULTS["phase"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="F",
-        help="pattern phase, (beta/2) cos(pi x/alpha + phase); any finite real",
+        help="pattern phase, (beta/2) cos(pi x/alpha + phase); any finite real, reduced "
+        f"modulo 2 pi to [-pi, pi] (default: {DEFAULTS['phase']:g})",
     )
     ap.add_argument(
         "--method",
-        default=DEFAULTS["method"],
+        default=None,
         choices=METHODS,
         help="newton: adaptive Hermite-Simpson + Newton with continuation; "
         "bvp: scipy solve_bvp, an independent cross-check; shooting: the "
-        "paper's RK45 shooting, a (slow) baseline",
+        "paper's RK45 shooting, a (slow) baseline (default: newton; reduced models "
+        "take none)",
     )
     from ..numerics.solve import MODELS, OWN_SOLVER_MODELS, REDUCED_MODELS
 
@@ -99,9 +102,10 @@ def add_arguments(ap) -> None:
     ap.add_argument(
         "--tol",
         type=float,
-        default=DEFAULTS["tol"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="T",
-        help="target relative accuracy of c, h*, mu; in [1e-12, 1e-2]",
+        help="target relative accuracy of c, h*, mu; in [1e-12, 1e-2] "
+        f"(default: {DEFAULTS['tol']:g})",
     )
     ap.add_argument(
         "--json",
@@ -142,10 +146,18 @@ TABLE_KEYS = (
 )
 
 
+def fill_defaults(a, names=("lam", "alpha", "beta", "phase", "tol", "method")) -> None:
+    """Set each option of ``names`` that was not given (None) to its DEFAULTS value."""
+    for name in names:
+        if getattr(a, name, None) is None:
+            setattr(a, name, DEFAULTS[name])
+
+
 def run(a) -> int:
     from .. import __version__
     from .. import numerics as n
 
+    fill_defaults(a)
     profile = check_profile_path(a.profile) if a.profile is not None else None
     params = n.Params(a.lam, a.alpha, a.beta, a.phase)
     log.info(

@@ -16,6 +16,8 @@ import sys
 
 __all__ = ["DESCRIPTION", "HELP", "add_arguments", "run"]
 
+SOLVER_TOL = 1e-6  # --solver-tol's default
+
 HELP = "check numerics against asymptotics and the paper's claims (exit 0 iff all pass)"
 DESCRIPTION = """\
 Runs the verification checks (each measured from the full numerics) and prints one line per
@@ -43,9 +45,9 @@ def add_arguments(v) -> None:
     v.add_argument(
         "--solver-tol",
         type=float,
-        default=1e-6,
+        default=None,
         metavar="T",
-        help="relative tolerance for --solver",
+        help=f"relative tolerance for --solver (default: {SOLVER_TOL:g})",
     )
 
 
@@ -64,7 +66,8 @@ def run(a) -> int:
     if a.solver:
         from ..verification.reference_table import check_solver, load_solver
 
-        records = check_solver(load_solver(a.solver), a.solver_tol, progress=_progress)
+        tol = SOLVER_TOL if a.solver_tol is None else a.solver_tol
+        records = check_solver(load_solver(a.solver), tol, progress=_progress, stdout_fails=a.json)
     else:
         records = registry.run("quick" if a.quick else "full", only=a.only, progress=_progress)
     if a.out:

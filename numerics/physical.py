@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import Params, check_finite, check_positive
+from .params import ALPHA_MIN, Params, check_finite, check_positive
 from .reference_problems import BOX
 
 __all__ = [
@@ -133,16 +133,47 @@ class Contact:
         object.__setattr__(self, "phase", check_finite("phase", self.phase))
 
     # ---- scales and parameters -------------------------------------------------------------
+    def _representable(
+        self, what: str, value: float, inputs: tuple, zero_ok=False, least=0.0
+    ) -> float:
+        """``value`` if it is a finite double (> least, or 0 with ``zero_ok``), else a
+        ValueError naming the SI inputs it is computed from (not the dimensionless symptom,
+        such as "lam must be > 0, got 0.0")."""
+        if math.isfinite(value) and (value > least or (zero_ok and value == 0.0)):
+            return value
+        given = ", ".join(f"{k}={getattr(self, k)!r}" for k in inputs)
+        how = "overflows" if value == math.inf or math.isnan(value) else "underflows to 0"
+        raise ValueError(
+            f"{what} {how} in double precision for {given}: these SI quantities are too "
+            "extreme for one contact"
+        )
+
     def scales(self) -> Scales:
-        """The smooth dry contact's scales (K, ell, 3L/(4 ell), ell^2/(2R))."""
+        """The smooth dry contact's scales (K, ell, 3L/(4 ell), ell^2/(2R)); ValueError naming
+        the SI quantities if one of them is not representable."""
         nu = self.poisson
-        K = self.thickness * (1.0 - 2.0 * nu) / (2.0 * self.shear_modulus * (1.0 - nu))
-        ell = (1.5 * self.load * self.radius * K) ** (1.0 / 3.0)
+        coat = ("thickness", "shear_modulus", "poisson")
+        K = self._representable(
+            "the compliance K = l_s (1 - 2 nu)/(2 G (1 - nu))",
+            self.thickness * (1.0 - 2.0 * nu) / (2.0 * self.shear_modulus * (1.0 - nu)),
+            coat,
+        )
+        ell = self._representable(
+            "the contact half-length ell = (3 L R K/2)^(1/3)",
+            (1.5 * self.load * self.radius * K) ** (1.0 / 3.0),
+            ("load", "radius", *coat),
+        )
         return Scales(
             compliance=K,
             half_length=ell,
-            pressure=0.75 * self.load / ell,
-            depth=ell * ell / (2.0 * self.radius),
+            pressure=self._representable(
+                "the pressure scale 3 L/(4 ell)", 0.75 * self.load / ell, ("load", "radius", *coat)
+            ),
+            depth=self._representable(
+                "the depth scale ell^2/(2 R)",
+                ell * ell / (2.0 * self.radius),
+                ("load", "radius", *coat),
+            ),
             radius=self.radius,
             load=self.load,
         )
@@ -151,12 +182,28 @@ class Contact:
         """(lam, alpha, beta, phase); warns (PhysicalValidityWarning) where an assumption is
         stretched or the parameters leave the tested box (``warn=False``: silent)."""
         s = self.scales()
-        lam = 32.0 * self.viscosity * self.speed * self.radius**2 / (self.load * s.half_length**2)
+        ell = s.half_length
+        scale = ("load", "radius", "thickness", "shear_modulus", "poisson")
+        lam = self._representable(
+            "the speed lam = 32 eta v R^2/(L ell^2)",
+            32.0 * self.viscosity * self.speed * (self.radius / ell) ** 2 / self.load,
+            ("viscosity", "speed", *scale),
+        )
         if self.wavelength is None:
             alpha = 1.0  # irrelevant for a smooth cylinder (beta = 0)
         else:
-            alpha = 0.5 * self.wavelength / s.half_length
-        beta = 2.0 * self.radius * (2.0 * self.amplitude) / s.half_length**2
+            alpha = self._representable(
+                "the pattern half-wavelength alpha = a/ell",
+                0.5 * self.wavelength / ell,
+                ("wavelength", *scale),
+                least=ALPHA_MIN,
+            )
+        beta = self._representable(
+            "the pattern amplitude beta = 2 R b/ell^2",
+            2.0 * (self.radius / ell) * (2.0 * self.amplitude / ell),
+            ("amplitude", *scale),
+            zero_ok=self.amplitude == 0.0,
+        )
         p = Params(lam, alpha, beta, self.phase)
         if warn:
             for message in self.validity_issues(p, s):

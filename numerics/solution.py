@@ -2,14 +2,20 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from .errors import ConvergenceError
 from .params import Params
 from .path import SolvePath
 
-__all__ = ["Solution"]
+__all__ = ["FINITE_FIELDS", "Solution"]
+
+#: the scalars every Solution holds as finite numbers (drag_shear and drag_pressure may be
+#: nan: the reduced models do not split the drag)
+FINITE_FIELDS = ("c", "h_star", "mu", "drag", "load", "error_estimate")
 
 
 @dataclass(frozen=True)
@@ -80,6 +86,27 @@ class Solution:
     cumulative_lift_values: np.ndarray | None = field(repr=False, compare=False, default=None)
     path: SolvePath | None = field(repr=False, compare=False, default=None)
     notes: tuple = field(compare=False, default=())
+
+    def __post_init__(self):
+        """A Solution is never returned with a non-finite value: a model whose arithmetic
+        overflowed (or produced nan) raises ConvergenceError naming what is not finite."""
+        bad = [k for k in FINITE_FIELDS if not math.isfinite(float(getattr(self, k)))]
+        bad += [
+            k
+            for k in ("x", "p", "h")
+            if getattr(self, k) is not None and not np.isfinite(getattr(self, k)).all()
+        ]
+        if bad:
+            values = (
+                ", ".join(f"{k}={getattr(self, k)!r}" for k in bad if k in FINITE_FIELDS)
+                or "arrays"
+            )
+            raise ConvergenceError(
+                f"model {self.model!r} produced non-finite {', '.join(bad)} ({values}): the "
+                "parameters are beyond what its arithmetic represents in double precision",
+                params=self.params.to_dict(),
+                stage=f"{self.model} result",
+            )
 
     def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray]:
         """(x, D(x)) at the nodes, D(x) = int_{-inf}^x [lam/(6h) - h p'/2 - h_top' p] ds: the

@@ -15,6 +15,7 @@ from __future__ import annotations
 from .crosscheck.bvp import solve_bvp_method
 from .crosscheck.shooting import solve_shooting
 from .models.full_sommerfeld import FULL_SOMMERFELD
+from .overflow import refuse_overflow
 from .params import Params
 from .reduced.auto import solve_auto
 from .reduced.dry import solve_dry
@@ -64,6 +65,7 @@ def _check_tol(tol) -> float:
     return tol_f
 
 
+@refuse_overflow
 def solve(
     params: Params,
     tol: float = 1e-8,
@@ -112,7 +114,8 @@ def solve(
     Raises
     ------
     ValueError
-        Bad ``tol``, ``method``, ``model`` or ``start``.
+        Bad ``tol``, ``method``, ``model`` or ``start``, or parameters whose arithmetic
+        overflows double precision (:mod:`softlube.numerics.overflow`).
     ConvergenceError
         The solve did not converge; carries residual, iterations, the parameters where
         continuation stopped and the stage.

@@ -476,7 +476,7 @@ def test_every_help_shows_defaults_meaning_and_range():
         "-vv",
     ):
         assert phrase in solve, phrase
-    assert "ahat > 0" in " ".join(subs["constants"].format_help().split())
+    assert "ahat in [1e-6, 10]" in " ".join(subs["constants"].format_help().split())
 
 
 def test_a_subcommand_is_one_registration(monkeypatch, capsys):

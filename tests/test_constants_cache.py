@@ -155,3 +155,61 @@ def test_command_line_first_run_and_bare_table(tmp_path):
     assert again.returncode == 0 and "rebuilding" in again.stderr
     assert json.loads(again.stdout) == json.loads(first.stdout)
     assert json.loads(again.stdout)["D0"]["value"] == TWO_PI
+
+
+def test_what_is_at_the_cache_path_never_crashes_a_read(cache, fresh_table):
+    """A directory, a symlink loop, JSON nested beyond the parser's depth, a FIFO (which a
+    plain read would block on) at the cache path: rebuilt (served from the derivation), no
+    traceback."""
+    k.constants_table()
+    path = k.cache_path()
+    for what in ("directory", "symlink loop", "deep nesting", "fifo"):
+        path.unlink()
+        if what == "directory":
+            path.mkdir()
+        elif what == "symlink loop":
+            path.symlink_to(path.name)
+        elif what == "deep nesting":
+            path.write_text("[" * 100_000 + "]" * 100_000)
+        elif hasattr(os, "mkfifo"):
+            os.mkfifo(path)
+        else:
+            continue
+        assert k._read_cache(path, None)[0] is None, what
+        assert k.constants_table() == fresh_table, what
+        if path.is_dir() and not path.is_symlink():
+            path.rmdir()
+        path.unlink(missing_ok=True)
+        path.write_text("{}")
+
+
+def test_an_unwritable_cache_is_skipped(tmp_path, monkeypatch, fresh_table):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    monkeypatch.setenv("SOFTLUBE_CACHE_DIR", str(blocker / "cache"))  # cannot be created
+    assert k.constants_table() == fresh_table
+    assert blocker.read_text() == "x"
+
+
+def test_the_checksum_detects_corruption_not_forgery(cache, fresh_table):
+    """What the promise is: a file rewritten with a matching checksum is served (the checksum
+    is not keyed; README and the module say so). This pins the documented behaviour."""
+    k.constants_table()
+    path = k.cache_path()
+    env = json.loads(path.read_text())
+    env["table"]["D0"]["value"] = 3.0
+    env["sha256"] = k._table_sha256(env["table"])  # re-checksummed on purpose
+    path.write_text(json.dumps(env))
+    assert k.constants_table()["D0"]["value"] == 3.0
+
+
+def test_the_cache_writer_never_follows_a_planted_symlink(cache, fresh_table):
+    """The temporary name is new and random (O_EXCL): a symlink planted at the name an older
+    writer used (constants-KEY.tmpPID) or anywhere else is never written through."""
+    victim = cache / "victim"
+    victim.write_text("precious")
+    path = k.cache_path()
+    (cache / f"{path.stem}.tmp{os.getpid()}").symlink_to(victim)
+    k._write_cache(path, fresh_table, None)
+    assert victim.read_text() == "precious"
+    assert json.loads(path.read_text())["table"] == fresh_table

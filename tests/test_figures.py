@@ -10,7 +10,7 @@ from softlube import numerics as n
 from softlube.verification.figures import data as fd
 from softlube.verification.figures import plots as fp
 from softlube.verification.figures import profiles as fpr
-from softlube.verification.figures.paper import FIGURES, run_figures
+from softlube.verification.figures.paper import FIGURES, run_figures, write_index
 
 
 @pytest.fixture
@@ -207,6 +207,14 @@ def test_run_one_figure_writes_png_data_and_index(tmp_path, mpl):
     assert "mu_beta.png" not in index  # only what is in the directory
     with pytest.raises(ValueError, match=r"^unknown figure 'nope'"):
         run_figures(tmp_path, only=["nope"])
+    # a NAME.json softlube did not write (a user's own profiles.json, a broken one) is not
+    # indexed, and does not stop the index (was: KeyError / JSONDecodeError traceback)
+    (tmp_path / "profiles.json").write_text('{"my": "own data"}')
+    (tmp_path / "mu_beta.json").write_text("{broken")
+    (tmp_path / "cumulative.json").mkdir()
+    write_index(tmp_path)
+    index = (tmp_path / "INDEX.md").read_text()
+    assert "dry_width.png" in index and "profiles.png" not in index and "mu_beta" not in index
 
 
 def test_missing_matplotlib_is_a_clear_error(monkeypatch, tmp_path):

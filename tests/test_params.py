@@ -9,8 +9,8 @@ from softlube import numerics as n
 
 
 def test_valid_params_are_floats():
-    p = n.Params(1, 2, -3, 4)
-    assert (p.lam, p.alpha, p.beta, p.phase) == (1.0, 2.0, -3.0, 4.0)
+    p = n.Params(1, 2, -3, 2)
+    assert (p.lam, p.alpha, p.beta, p.phase) == (1.0, 2.0, -3.0, 2.0)
     assert isinstance(p.lam, float)
     assert p.k == pytest.approx(math.pi / 2)
 

@@ -6,12 +6,12 @@ term); here it must bound the measured error against the full Newton solve at to
 numerics (which may not import asymptotics) are compared with the SymPy derivations.
 """
 
+import functools
 import math
 
-import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from softlube import numerics as n
@@ -24,28 +24,42 @@ def _full(params, tol=1e-10):
     return n.solve(params, tol=tol)
 
 
-# -- constants -------------------------------------------------------------------------------
-def test_rigid_constants_match_asymptotics():
+# -- constants ----------------------------------------------------------------------------
+@functools.cache
+def _exact_constants():
+    """The rigid model's constants from the SymPy derivations (asymptotics), exact: the
+    order-5 smooth hierarchy (~2 s) and the two-scale eps^2 lift coefficient (~3 s)."""
     from softlube.asymptotics import small_deformation as sd
+    from softlube.asymptotics import two_scale as ts
 
-    h = sd.smooth_hierarchy(3)
+    h = sd.smooth_hierarchy(5)
+    return {
+        "D0": h.D[0],
+        "D2": h.D[2],
+        "D4": h.D[4],
+        "L0": h.Lint[1],
+        "L2": h.Lint[3],
+        "L4": h.Lint[5],
+        "S0": h.S[0],
+        "S2": h.S[2],
+        "S4": h.S[4],
+        "pattern_c_eps2": sp.Rational(2, 7) * ts.coefficient("L", 2) / h.Lint[1],
+    }
+
+
+def test_rigid_constants_match_asymptotics():
     k = rigid.rigid_constants()
-    for name, exact in (
-        ("D0", h.D[0]),
-        ("D2", h.D[2]),
-        ("L0", h.Lint[1]),
-        ("L2", h.Lint[3]),
-        ("S0", h.S[0]),
-        ("S2", h.S[2]),
-    ):
+    assert set(k) == set(_exact_constants())
+    for name, exact in _exact_constants().items():
         assert k[name] == pytest.approx(float(exact), rel=1e-15, abs=0), name
 
 
 def test_rigid_expansion_coefficients_derived():
-    """C1, C2, M1, M2, H1, H2: expand the fixed-load law (C/C0)^(7/2) = L(Lambda)/L0,
-    Lambda^2 = t (C/C0)^-5, mu/mu0 = (D/D0)(C/C0)^(-1/2), h*/(S0 C0) = (H*/S0)(C/C0) in t."""
+    """C1, C2, M1, M2, H1, H2 from the exact (asymptotics) constants, not from the code's own:
+    expand the fixed-load law (C/C0)^(7/2) = L(Lambda)/L0, Lambda^2 = t (C/C0)^-5,
+    mu/mu0 = (D/D0)(C/C0)^(-1/2), h*/(S0 C0) = (H*/S0)(C/C0) in t."""
     t, a, b = sp.symbols("t a b")
-    K = {s: sp.Float(v, 17) for s, v in rigid.rigid_constants().items()}
+    K = _exact_constants()
     r = 1 + a * t + b * t**2
     lam2 = t * r**-5
     L = K["L0"] + K["L2"] * lam2 + K["L4"] * lam2**2
@@ -73,23 +87,6 @@ def test_rigid_expansion_coefficients_derived():
         assert getattr(rigid, name) == pytest.approx(float(v), rel=1e-12), name
 
 
-@pytest.mark.slow
-def test_rigid_lambda4_and_pattern_constants_match_asymptotics():
-    """The first neglected (Lambda^4) coefficients need the order-5 hierarchy (~20 s); the
-    pattern's eps^2 effect on C is (2/7) L2/L0 with the two-scale L2 (~10 s)."""
-    from softlube.asymptotics import small_deformation as sd
-    from softlube.asymptotics import two_scale as ts
-
-    h = sd.smooth_hierarchy(5)
-    k = rigid.rigid_constants()
-    assert k["D4"] == pytest.approx(float(h.D[4]), rel=1e-15)
-    assert k["L4"] == pytest.approx(float(h.Lint[5]), rel=1e-15)
-    assert k["S4"] == pytest.approx(float(h.S[4]), rel=1e-15)
-    assert k["pattern_c_eps2"] == pytest.approx(
-        float(sp.Rational(2, 7) * ts.coefficient("L", 2) / h.Lint[1]), rel=1e-15
-    )
-
-
 def test_dry_constants_match_asymptotics():
     from softlube.asymptotics import small_lambda as sl
 
@@ -114,22 +111,49 @@ def test_rigid_estimate_bounds_error(case):
     r = n.solve(params, model="rigid")
     assert r.model == "rigid"
     err = max_relative_error(_full(params), r)
-    # measured error/estimate 0.30-0.54 on these scenes (SAFETY = 2 on the first neglected term)
-    assert err <= r.error_estimate
+    # measured error/estimate 0.297-0.539 on these scenes (SAFETY = 2 on the first neglected
+    # term); smooth and lam >= 1e3 the estimate is the next term itself (0.497, 0.500): the
+    # estimate is pinned from both sides, so an inflated one fails as a low one does
+    assert 0.25 * r.error_estimate <= err <= r.error_estimate
+    if case[2] == 0.0 and case[0] >= 1e3:
+        assert err == pytest.approx(0.5 * r.error_estimate, rel=0.05)
 
 
-@pytest.mark.parametrize(
-    "case",
-    [(100.0, 0.1, 1.0), (5.0, 0.05, 1.0), (20.0, 0.05, 2.0), (1e3, 0.6, 4.0), (2.0, 0.1, 0.5)],
-)
+# (lam, alpha, beta): measured error/estimate (SAFETY = 2, clearance at the crest); the lower
+# bound is a third of it, so an estimate inflated 3x fails as one below the error does. The
+# beta = 10 scenes are the issue's: with the clearance sqrt(b^2 - a^2) and SAFETY = 3 the
+# estimate was 1.9-2.2x below the error there (benchmarks/auto_homogenised.py).
+HOMOGENISED_RATIOS = {
+    (100.0, 0.1, 1.0): 0.077,
+    (5.0, 0.05, 1.0): 0.140,
+    (20.0, 0.05, 2.0): 0.205,
+    (1e3, 0.6, 4.0): 0.113,
+    (2.0, 0.1, 0.5): 0.097,
+    (3.0, 0.05, 10.0): 0.046,
+    (5.0, 0.02, 10.0): 0.074,
+    (100.0, 0.05, 10.0): 0.507,
+    (1e3, 0.05, 10.0): 0.485,
+}
+
+
+@pytest.mark.parametrize("case", list(HOMOGENISED_RATIOS))
 def test_homogenised_estimate_bounds_error(case):
     params = n.Params(*case)
     h = n.solve(params, tol=1e-8, model="homogenised")
     assert h.model == "homogenised"
     err = max_relative_error(_full(params), h)
-    # measured error/estimate 0.06-0.34 on these scenes (SAFETY = 3)
-    assert err <= h.error_estimate
+    assert HOMOGENISED_RATIOS[case] / 3 * h.error_estimate <= err <= h.error_estimate
     assert h.load == pytest.approx(4.0 / 3.0, abs=1e-9)
+
+
+def test_homogenised_estimate_is_second_order_in_alpha():
+    """The estimate on its own: E = O(alpha^2) (k^-2 times alpha-free local terms), so halving
+    alpha quarters it, whatever the solution's other errors."""
+    e = [
+        n.solve(n.Params(5.0, a, 1.0), tol=1e-9, model="homogenised").error_estimate
+        for a in (0.1, 0.05)
+    ]
+    assert e[0] / e[1] == pytest.approx(4.0, rel=0.02)
 
 
 def test_homogenised_error_is_second_order_in_alpha():
@@ -160,9 +184,9 @@ def test_dry_estimate_bounds_error(lam):
     params = n.Params(lam, 0.1, 0.0)
     d = n.solve(params, model="dry")
     err = max_relative_error(_full(params, 1e-9), d)
-    # measured error/estimate 0.51-0.57 (the estimate's constants were measured on
-    # lam in [1e-3, 0.3]; see numerics/reduced/dry.py)
-    assert err <= d.error_estimate
+    # measured error/estimate 0.509-0.570 (the estimate's constants were measured on
+    # lam in [1e-3, 0.3]; see numerics/reduced/dry.py): pinned from both sides
+    assert 0.4 * d.error_estimate <= err <= d.error_estimate
 
 
 def test_dry_refuses_what_it_cannot_give():
@@ -179,9 +203,12 @@ def test_dry_refuses_what_it_cannot_give():
 @given(
     log_lam=st.floats(-1.5, 4.0),
     alpha=st.floats(0.02, 1.0),
-    beta=st.floats(-4.0, 4.0),
+    beta=st.floats(-10.0, 10.0),
     log_tol=st.sampled_from([-2, -3, -4, -6]),
 )
+# the issue's scenes: auto took the homogenised model 1.84e-2 and 2.0e-3 off
+@example(log_lam=math.log10(3.0), alpha=0.05, beta=10.0, log_tol=-2)
+@example(log_lam=math.log10(5.0), alpha=0.02, beta=10.0, log_tol=-3)
 def test_auto_never_exceeds_tol(log_lam, alpha, beta, log_tol):
     params = n.Params(10.0**log_lam, alpha, beta)
     tol = 10.0**log_tol
@@ -190,8 +217,7 @@ def test_auto_never_exceeds_tol(log_lam, alpha, beta, log_tol):
     except n.ConvergenceError:
         assume(False)
     a = n.solve(params, tol=tol, model="auto")
-    assert a.notes[-1].endswith("chosen") or "chosen" in a.notes[-1]
-    assert a.error_estimate <= tol
+    assert a.notes[-1].startswith(f"{a.model}: ")  # the last note names the model returned
     assert max_relative_error(ref, a) <= tol
 
 
@@ -200,6 +226,8 @@ def test_auto_picks_the_cheap_model_where_it_suffices():
     assert r.model == "rigid" and "rigid: estimate" in r.notes[-1]
     f = n.solve(n.Params(1e4, 0.1, 0.0), tol=1e-8, model="auto")
     assert f.model == "full" and any(s.startswith("rigid: estimate") for s in f.notes)
-    h = n.solve(n.Params(100.0, 0.1, 1.0), tol=1e-3, model="auto")
+    # estimate 7.4e-4: chosen at tol 2e-3 (<= tol/2), not at tol 1e-3 (the margin)
+    h = n.solve(n.Params(100.0, 0.1, 1.0), tol=2e-3, model="auto")
     assert h.model == "homogenised"
-    assert math.isfinite(h.mu) and np.isfinite(h.p).all()
+    assert max_relative_error(_full(h.params, 1e-9), h) <= 2e-3
+    assert n.solve(n.Params(100.0, 0.1, 1.0), tol=1e-3, model="auto").model == "full"

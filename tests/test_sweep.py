@@ -12,6 +12,7 @@ import time
 import pytest
 
 from softlube import numerics as n
+from softlube.numerics.sweeps import point
 from softlube.numerics.sweeps import sweep as sw
 from softlube.numerics.sweeps.store import SweepStore, verify
 
@@ -128,7 +129,7 @@ def test_dead_writers_temporaries_are_removed_live_ones_kept(tmp_path):
 
 
 def test_failed_points_are_recorded(tmp_path, monkeypatch):
-    real = sw.solve
+    real = point.solve
 
     def flaky(params, tol, method, **kw):
         if params.lam == 1.0:
@@ -137,7 +138,7 @@ def test_failed_points_are_recorded(tmp_path, monkeypatch):
             )
         return real(params, tol=tol, method=method, **kw)
 
-    monkeypatch.setattr(sw, "solve", flaky)
+    monkeypatch.setattr(point, "solve", flaky)
     grid = dict(lam=[0.5, 1.0, 5.0], alpha=[0.1], beta=[1.0])
     r = sw.sweep(grid, store=tmp_path, tol=1e-6, workers=1)
     assert (r.computed, r.failed) == (3, 1)
@@ -148,7 +149,7 @@ def test_failed_points_are_recorded(tmp_path, monkeypatch):
     assert [rec["status"] for rec in r.records if rec["params"]["lam"] != 1.0] == ["ok", "ok"]
     # kept on rerun, recomputed on request
     assert sw.sweep(grid, store=tmp_path, tol=1e-6, workers=1).computed == 0
-    monkeypatch.setattr(sw, "solve", real)
+    monkeypatch.setattr(point, "solve", real)
     r2 = sw.sweep(grid, store=tmp_path, tol=1e-6, workers=1, retry_failed=True)
     assert (r2.computed, r2.failed) == (1, 0)
 
@@ -156,7 +157,7 @@ def test_failed_points_are_recorded(tmp_path, monkeypatch):
 def test_interrupted_serial_sweep_of_single_points_keeps_finished_ones(tmp_path, monkeypatch):
     # Every point its own line (the box sweep's random sample): a serial run that is
     # interrupted at the third point must already have written the first two.
-    real, calls = sw.solve, []
+    real, calls = point.solve, []
 
     def interrupted(params, tol, method, **kw):
         calls.append(params)
@@ -164,7 +165,7 @@ def test_interrupted_serial_sweep_of_single_points_keeps_finished_ones(tmp_path,
             raise KeyboardInterrupt
         return real(params, tol=tol, method=method, **kw)
 
-    monkeypatch.setattr(sw, "solve", interrupted)
+    monkeypatch.setattr(point, "solve", interrupted)
     points = [
         n.Params(lam=lam, alpha=0.1, beta=beta)
         for lam, beta in [(5.0, 0.0), (3.0, 0.5), (2.0, 1.0), (1.0, 1.5), (0.5, 2.0)]
@@ -175,7 +176,7 @@ def test_interrupted_serial_sweep_of_single_points_keeps_finished_ones(tmp_path,
     assert len(calls) == 3
     done = {json.loads(f.read_text())["params"]["lam"] for f in _files(tmp_path)}
     assert done == {calls[0].lam, calls[1].lam}
-    monkeypatch.setattr(sw, "solve", real)
+    monkeypatch.setattr(point, "solve", real)
     r = sw.sweep(points, store=tmp_path, tol=1e-6, workers=1, continuation=False)
     assert (r.reused, r.computed, r.failed) == (2, 3, 0)
 
@@ -246,3 +247,56 @@ def test_sigkill_and_resume(tmp_path, workers):
     assert all(verify(json.loads(f.read_text())) for f in files)
     assert not list((store / "points").glob(".*.tmp"))  # the dead writer's temporaries cleaned
     assert sw.sweep(KILL_GRID, store=store, tol=1e-6, workers=1).computed == 0
+
+
+def test_damaged_records_are_recomputed_and_what_blocks_them_is_moved_aside(tmp_path):
+    """A directory, a symlink loop, JSON nested beyond the parser's depth or a FIFO at a
+    record path, and a file named ``points``: treated as missing, recomputed, stored; the
+    obstacle kept beside (``.damaged-*``), never deleted; no traceback."""
+    grid = dict(lam=[1.0, 5.0], alpha=[0.1], beta=[0.0])
+    sw.sweep(grid, store=tmp_path, tol=1e-6, workers=1)
+    good = {f.name: json.loads(f.read_text()) for f in _files(tmp_path)}
+    f = _files(tmp_path)[0]
+    damages = ["directory", "symlink loop", "deep nesting"] + (["fifo"] * hasattr(os, "mkfifo"))
+    for what in damages:
+        f.unlink()
+        if what == "directory":
+            f.mkdir()
+        elif what == "symlink loop":
+            f.symlink_to(f.name)
+        elif what == "deep nesting":
+            f.write_text("[" * 100_000 + "]" * 100_000)
+        else:
+            os.mkfifo(f)
+        assert SweepStore(tmp_path).read(f.stem) is None, what
+        r = sw.sweep(grid, store=tmp_path, tol=1e-6, workers=1)
+        assert (r.computed, r.reused, r.failed) == (1, 1, 0), what
+        again = json.loads(f.read_text())
+        assert verify(again) and again["result"]["mu"] == pytest.approx(
+            good[f.name]["result"]["mu"], rel=1e-6
+        ), what
+    assert len(list((tmp_path / "points").glob("*.damaged-*"))) == 1  # the directory, kept
+    # the records' directory itself replaced by a file
+    import shutil
+
+    shutil.rmtree(tmp_path / "points")
+    (tmp_path / "points").write_text("not a directory")
+    r = sw.sweep(grid, store=tmp_path, tol=1e-6, workers=1)
+    assert (r.computed, r.reused, r.failed) == (2, 0, 0)
+    assert (tmp_path / "points").is_dir() and len(_files(tmp_path)) == 2
+    assert [p.read_text() for p in tmp_path.glob("points.damaged-*")] == ["not a directory"]
+
+
+def test_a_store_that_cannot_be_a_directory_is_a_value_error(tmp_path):
+    a_file = tmp_path / "afile"
+    a_file.write_text("x")
+    with pytest.raises(ValueError, match=r"^store .* cannot hold a sweep store"):
+        sw.sweep(dict(lam=[1.0], alpha=[0.1]), store=a_file / "sub", workers=1)
+
+
+@pytest.mark.parametrize(
+    "grid", [{"lam": "0.5", "alpha": 0.1}, {"lam": ["0.5"], "alpha": 0.1}, "0.5", b"1"]
+)
+def test_a_string_grid_is_refused_not_iterated_by_character(grid):
+    with pytest.raises((ValueError, TypeError), match=r"lam|grid"):
+        sw.sweep(grid, workers=1)

@@ -6,16 +6,35 @@ independent methods that agree (newton and solve_bvp). ``check_solver(fn, tol)``
 ``fn(lam, alpha, beta, phase) -> (c, h_star, mu)`` on every scene and returns one record per
 scene: passed iff each quantity is within ``tol`` + its error bar (relative; c relative to
 max(|c|, h*)).
+
+The solver is the user's code, imported and run in this process (``softlube verify --solver
+module:function`` imports the module, which runs its top-level code). Whatever it does on a
+scene is that scene's record, and the run goes on: a scene fails if the solver raises, calls
+``sys.exit``, or returns anything but three finite real numbers (None, a complex, strings, a
+dict, a nan). What it prints is captured (Python's ``sys.stdout`` and the file descriptor
+1 both) and kept in the record's evidence, so that ``--json`` output stays one JSON document;
+with ``stdout_fails=True`` (what ``--json`` passes) printing fails the scene. A solver that
+ends the process itself (``os._exit``, a crash in compiled code) ends the run: nothing in one
+process can survive that.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import io
 import json
+import math
+import numbers
+import os
 import pkgutil
+import sys
+import tempfile
 import time
 from collections.abc import Callable
 from importlib import resources
+
+import numpy as np
 
 from .records import CheckRecord
 
@@ -50,7 +69,71 @@ def softlube_solver(lam, alpha, beta, phase, tol=1e-10):
     return s.c, s.h_star, s.mu
 
 
-def _record(scene: dict, got, tol: float, wall: float, error: str | None) -> CheckRecord:
+MAX_CAPTURED = 4000  # characters of a solver's stdout kept in its record
+
+
+class _Captured:
+    text = ""
+
+
+@contextlib.contextmanager
+def _captured_stdout():
+    """Capture what the code inside writes to stdout, at both levels: ``sys.stdout`` (print)
+    and file descriptor 1 (C extensions, subprocesses); ``.text`` holds it afterwards."""
+    cap = _Captured()
+    sys.stdout.flush()
+    saved = os.dup(1)
+    buf = io.StringIO()
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 1)
+        try:
+            with contextlib.redirect_stdout(buf):
+                yield cap
+        finally:
+            with contextlib.suppress(Exception):
+                sys.stdout.flush()
+            os.dup2(saved, 1)
+            os.close(saved)
+            tmp.seek(0)
+            cap.text = buf.getvalue() + tmp.read().decode(errors="replace")
+
+
+def _real_triple(got) -> tuple[float, float, float]:
+    """``got`` as three floats, or ValueError saying what it is instead."""
+    if isinstance(got, (str, bytes, dict)) or not isinstance(got, (tuple, list, np.ndarray)):
+        raise ValueError(f"expected (c, h_star, mu), got {type(got).__name__} {got!r:.80}")
+    vals = list(np.asarray(got, dtype=object).ravel()) if isinstance(got, np.ndarray) else got
+    if len(vals) != 3:
+        raise ValueError(f"expected (c, h_star, mu), got {len(vals)} values")
+    for name, v in zip(("c", "h_star", "mu"), vals, strict=True):
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+            raise ValueError(f"{name} must be a real number, got {type(v).__name__} {v!r:.40}")
+        if not math.isfinite(float(v)):
+            raise ValueError(f"{name} must be finite, got {v!r}")
+    return tuple(float(v) for v in vals)
+
+
+def _call_solver(fn, scene, stdout_fails: bool):
+    """(c, h_star, mu) or None, the error text or None, and what the solver printed."""
+    got, err = None, None
+    with _captured_stdout() as cap:
+        try:
+            got = _real_triple(fn(scene["lam"], scene["alpha"], scene["beta"], scene["phase"]))
+        except SystemExit as exc:  # sys.exit() inside the solver ends the scene, not the run
+            err = f"the solver called sys.exit({exc.code!r})"
+        except Exception as exc:  # the user's solver failing is a failed record, not a crash
+            err = f"{type(exc).__name__}: {exc}"
+    printed = cap.text
+    if printed:
+        print(printed, end="" if printed.endswith("\n") else "\n", file=sys.stderr)
+        if stdout_fails and err is None:
+            got, err = None, "the solver printed to stdout (--json keeps stdout for the records)"
+    return got, err, printed[:MAX_CAPTURED]
+
+
+def _record(
+    scene: dict, got, tol: float, wall: float, error: str | None, printed: str = ""
+) -> CheckRecord:
     key = ",".join(f"{scene[k]:g}" for k in ("lam", "alpha", "beta", "phase"))
     claim = f"the solver reproduces c, h*, mu at (lam, alpha, beta, phase) = ({key})"
     bars = scene["error_bar"]
@@ -62,12 +145,12 @@ def _record(scene: dict, got, tol: float, wall: float, error: str | None) -> Che
             expected_value=None,
             measured=None,
             tolerance=tol,
-            why="the solver raised",
+            why="the solver raised, exited, printed under --json or returned no (c, h_star, mu)",
             passed=False,
-            evidence={"scene": scene, "error": error},
+            evidence={"scene": scene, "error": error, **({"stdout": printed} if printed else {})},
             wall_s=wall,
         )
-    c, h, mu = (float(v) for v in got)
+    c, h, mu = got
     dev = {
         "c": abs(c - scene["c"]) / max(abs(scene["c"]), scene["h_star"]),
         "h_star": abs(h - scene["h_star"]) / scene["h_star"],
@@ -88,29 +171,31 @@ def _record(scene: dict, got, tol: float, wall: float, error: str | None) -> Che
             "scene": scene,
             "returned": {"c": c, "h_star": h, "mu": mu},
             "relative_deviation": dev,
+            **({"stdout": printed} if printed else {}),
         },
         wall_s=wall,
     )
 
 
 def check_solver(
-    fn: Callable, tol: float = 1e-6, progress: Callable[[str], None] | None = None
+    fn: Callable,
+    tol: float = 1e-6,
+    progress: Callable[[str], None] | None = None,
+    *,
+    stdout_fails: bool = False,
 ) -> list[CheckRecord]:
-    """Run ``fn(lam, alpha, beta, phase) -> (c, h_star, mu)`` on every reference scene."""
-    if not (isinstance(tol, (int, float)) and 0 < tol < 1):
+    """Run ``fn(lam, alpha, beta, phase) -> (c, h_star, mu)`` on every reference scene (module
+    docstring: what fails a scene; ``stdout_fails``: printing to stdout does too)."""
+    if isinstance(tol, bool) or not (isinstance(tol, (int, float)) and 0 < tol < 1):
         raise ValueError(f"tol must be a number in (0, 1), got {tol!r}")
     scenes = load_table()["scenes"]
     out = []
     for i, s in enumerate(scenes, 1):
         t0 = time.perf_counter()
-        try:
-            got, err = fn(s["lam"], s["alpha"], s["beta"], s["phase"]), None
-            if len(got) != 3:
-                raise ValueError(f"expected (c, h_star, mu), got {len(got)} values")
-        except Exception as exc:  # the user's solver failing is a failed record, not a crash
-            got, err = None, f"{type(exc).__name__}: {exc}"
-        rec = _record(s, got, tol, time.perf_counter() - t0, err)
+        got, err, printed = _call_solver(fn, s, stdout_fails)
+        rec = _record(s, got, tol, time.perf_counter() - t0, err, printed)
         if progress:
-            progress(f"[{i}/{len(scenes)}] {rec.name}: {'pass' if rec.passed else 'FAIL'}")
+            why = f" ({err})" if err else ""
+            progress(f"[{i}/{len(scenes)}] {rec.name}: {'pass' if rec.passed else 'FAIL'}{why}")
         out.append(rec)
     return out

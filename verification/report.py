@@ -5,9 +5,9 @@ when figures are asked for)."""
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
+from ..numerics.files import open_atomic
 from .records import CheckRecord, jsonable
 
 __all__ = ["find_fits", "plot_fit", "table", "write_report"]
@@ -131,9 +131,8 @@ def write_report(records: list[CheckRecord], out_dir, figures: bool = True) -> d
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     data = [r.to_dict() for r in records]
-    tmp = out / f".records.json.tmp{os.getpid()}"
-    tmp.write_text(json.dumps(jsonable(data), indent=1))
-    os.replace(tmp, out / "records.json")
+    with open_atomic(out / "records.json") as fh:
+        fh.write(json.dumps(jsonable(data), indent=1))
     pngs: dict[str, list[str]] = {}
     if figures:
         plt = _pyplot()

@@ -27,10 +27,23 @@ import numpy as np
 
 __all__ = ["hs_jacobian", "hs_rows", "pairwise_sum", "tridiagonal_solve"]
 
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+_JIT = {"error_model": "numpy", "nogil": True}
 
 
-@numba.njit(**_JIT)
+def _jit(fn):
+    """``numba.njit`` with numba's on-disk cache where numba finds a writable place for it
+    (next to this file, else its user-wide cache directory), and without one where it finds
+    none (a read-only install with a read-only HOME: numba then raises "cannot cache
+    function"): the loops are compiled at every start instead (~8 s). A shared temporary
+    directory is not used as a fallback: numba loads its cache files with pickle, so a cache
+    that another user can write is not safe to read."""
+    try:
+        return numba.njit(cache=True, **_JIT)(fn)
+    except RuntimeError:  # numba.core.caching: no cache locator available for this file
+        return numba.njit(cache=False, **_JIT)(fn)
+
+
+@_jit
 def _leaf(a, lo, n):
     # numpy's pairwise-sum leaf (n <= 128): 8 accumulators, then the rest in order
     if n < 8:
@@ -60,7 +73,7 @@ def _leaf(a, lo, n):
     return res
 
 
-@numba.njit(**_JIT)
+@_jit
 def _pw(a, lo, n):
     # numpy's pairwise summation (umath loops_utils): halve (to a multiple of 8) down to
     # blocks of <= 128, sum left + right; the recursion on an explicit stack (numba's cache
@@ -98,13 +111,13 @@ def _pw(a, lo, n):
     return vals[0]
 
 
-@numba.njit(**_JIT)
+@_jit
 def pairwise_sum(a):
     """a.sum() as numpy computes it for a contiguous float64 array (pairwise summation)."""
     return _pw(a, 0, a.size)
 
 
-@numba.njit(**_JIT)
+@_jit
 def hs_rows(d, g, gm, z, lam, r, q):
     """Fill r[1 : 2n+1] (the Hermite-Simpson and h*-copy rows) and q (Q_i, shape (n,)) for
     the state z; return (h_min over nodes and midpoints (nan if any film is nan), sum Q)."""
@@ -146,7 +159,7 @@ def hs_rows(d, g, gm, z, lam, r, q):
     return hmin, pairwise_sum(q)
 
 
-@numba.njit(**_JIT)
+@_jit
 def hs_jacobian(d, g, gm, z, lam, dl, dd, du, b, l, qc):
     """Fill the interior entries of the bordered Jacobian at z (the boundary rows' entries
     and the tails' partials are set by the caller: dd[0], dd[N-1], dl[N-2], du[0], b[0],
@@ -206,7 +219,7 @@ def hs_jacobian(d, g, gm, z, lam, dl, dd, du, b, l, qc):
     return pairwise_sum(qc)
 
 
-@numba.njit(**_JIT)
+@_jit
 def tridiagonal_solve(dl, dd, du, B):
     """Solve A Y = B in place for a tridiagonal A (sub-, main and super-diagonals dl, dd,
     du, not modified) and the right-hand sides B[j] (shape (m, N): one row per right-hand
@@ -254,7 +267,7 @@ def tridiagonal_solve(dl, dd, du, B):
     return 0
 
 
-@numba.njit(**_JIT)
+@_jit
 def far_nodes(x_end, d_last, x_far, cap, grading, spacing):
     """The loop of :func:`softlube.numerics.solvers.truncation.extension_nodes`: x_{k+1} = min(x_k + d_k, x_far),
     d_k = min(d_last (x_k/x_end)^grading, spacing max(x_k, 1), cap), from x_end to x_far.
@@ -275,7 +288,7 @@ def far_nodes(x_end, d_last, x_far, cap, grading, spacing):
     return out[:k].copy(), d
 
 
-@numba.njit(**_JIT)
+@_jit
 def border_update(core, xc, X):
     """X[i, j] = U_j[i] - V[i] xc[j] for the eliminated core (core[j] = U_j, core[m] = V)
     and X[N, j] = xc[j]: the bordered solve's last step (the product, then the

@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from ..params import check_finite, check_positive
+from ..params import check_finite, check_positive, reduce_phase
 from .bracketed_roots import sign_change_roots
 
 __all__ = ["DRY_LOAD", "DryContact", "dry_contact"]
@@ -48,7 +48,11 @@ __all__ = ["DRY_LOAD", "DryContact", "dry_contact"]
 #: The dimensionless load int p dx of every solution.
 DRY_LOAD = 4.0 / 3.0
 
-_MAX_EXTREMA = 20_000_000  # refuse problems whose contact zone holds more pattern extrema
+# refuse problems whose contact zone holds more pattern extrema: memory grows with them (the
+# output grid has 16 points per extremum): peak RSS of `softlube dry` measured 0.22 / 0.39 /
+# 1.10 GB at 1.4e4 / 1.4e5 / 1.4e6 extrema (alpha = 1e-4, 1e-5, 2e-6, beta = 1), so this bound
+# keeps it below ~1.5 GB (2e7 extrema took 8.75 GB)
+_MAX_EXTREMA = 2_000_000
 _C_MARGIN = 1e-3  # widen the provable c bracket so its ends are strict
 _PTS_PER_PERIOD = 32  # output grid: uniform spacing alpha/16 ...
 _PTS_PER_PATCH = 21  # ... plus this many points across every patch (ends included)
@@ -92,8 +96,9 @@ def _extrema(alpha, beta, phase, x_max):
     n_est = (th_hi - th_lo) / math.pi  # zeros of f'' in the window: two per period
     if n_est > _MAX_EXTREMA:
         raise ValueError(
-            f"alpha must be large enough that the contact zone holds at most {_MAX_EXTREMA:.0e} "
-            f"pattern extrema, got alpha={alpha!r} (with beta={beta!r}: ~{n_est:.1e})"
+            f"alpha must be >= {alpha * n_est / _MAX_EXTREMA:.2g} at beta={beta!r} (the contact "
+            f"zone may hold at most {_MAX_EXTREMA:.0e} pattern extrema, about 1.5 GB of memory), "
+            f"got alpha={alpha!r} (~{n_est:.1e} extrema)"
         )
     # zeros of f'' = g': cos(theta) = kappa, kappa = 4 alpha^2/(pi^2 beta)
     kappa = 4.0 * alpha * alpha / (math.pi * math.pi * beta)
@@ -279,7 +284,9 @@ def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
         Pattern amplitude 2Rb/ell^2; finite. beta < 0 is the same pattern shifted by half a
         period: (beta, phase) and (-beta, phase + pi) are the same contact.
     phase : float, optional
-        Pattern phase; finite. phase -> -phase mirrors the contact, x -> -x.
+        Pattern phase; finite, reduced modulo 2 pi to [-pi, pi] exactly (the ``phase`` of the
+        result; :func:`softlube.numerics.params.reduce_phase`). phase -> -phase mirrors the
+        contact, x -> -x.
     tol : float, optional
         Tolerance of the load balance in c (brentq xtol, and rtol = max(tol, 4 eps)). The
         brentq answer is then polished by up to two Newton steps (W'(c) = total contact width
@@ -294,7 +301,8 @@ def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
     ------
     ValueError
         A parameter out of range (the message names it, its value and the valid range), or
-        alpha so small that the contact zone holds more than 2e7 pattern extrema.
+        alpha so small that the contact zone holds more than 2e6 pattern extrema (memory), or
+        inputs so extreme that the load balance has no root in double precision.
     RuntimeError
         The load balance did not converge (cannot happen for valid input; never silent).
 
@@ -307,7 +315,7 @@ def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
     """
     alpha = check_positive("alpha", alpha)
     beta = check_finite("beta", beta)
-    phase = check_finite("phase", phase)
+    phase = reduce_phase(check_finite("phase", phase))
     tol = check_positive("tol", tol)
 
     if beta == 0.0:
@@ -316,24 +324,33 @@ def dry_contact(alpha, beta, phase=0.0, tol=1e-12) -> DryContact:
     else:
         b2 = 0.5 * abs(beta)
         c_lo, c_hi = 1.0 - b2 - _C_MARGIN, 1.0 + b2 + _C_MARGIN
-        # f < c + |beta|/2 - x^2 < 0 for |x| >= x_max and every c <= c_hi
-        x_max = 1.01 * math.sqrt(c_hi + b2) + alpha
+        # f < c + |beta|/2 - x^2 < 0 for |x| >= x_max and every c <= c_hi (the margin is at
+        # most 1: a window that grew with a long wave's alpha would hold patch ends of size
+        # ~1 at x ~ alpha, where the root finder's 1e-15 relative precision is lost)
+        x_max = 1.01 * math.sqrt(c_hi + b2) + min(alpha, 1.0)
         nodes = _extrema(alpha, beta, phase, x_max)
 
         def residual(c):
             left, right = _patches(c, nodes, alpha, beta, phase)
             return _load(c, left, right, alpha, beta, phase) - DRY_LOAD
 
-        c, info = brentq(
-            residual,
-            c_lo,
-            c_hi,
-            xtol=tol,
-            rtol=max(tol, 4.0 * np.finfo(float).eps),
-            maxiter=500,
-            full_output=True,
-            disp=False,
-        )
+        try:
+            c, info = brentq(
+                residual,
+                c_lo,
+                c_hi,
+                xtol=tol,
+                rtol=max(tol, 4.0 * np.finfo(float).eps),
+                maxiter=500,
+                full_output=True,
+                disp=False,
+            )
+        except ValueError:  # no sign change or a nan: W(c) lost to rounding at these sizes
+            raise ValueError(
+                f"alpha={alpha!r}, beta={beta!r}: the load balance int p = 4/3 cannot be solved "
+                f"in double precision (W(c) - 4/3 has no sign change on the provable bracket "
+                f"c in [{c_lo:.6g}, {c_hi:.6g}]); use moderate alpha and |beta|"
+            ) from None
         if not info.converged:
             raise RuntimeError(
                 f"dry contact: load balance did not converge ({info.flag}) after "

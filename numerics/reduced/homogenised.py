@@ -19,9 +19,11 @@ otherwise :class:`ConvergenceError`.
 Model error (``error_estimate``). The two-scale expansion p = pbar + k^-1 p1(x, theta) + ...
 (k = pi/alpha) has p1 = int (F - <F>) dtheta, odd in theta against the even F_h, so its mean
 effect vanishes and the first neglected term is O(k^-2): the squares of the fluctuation
-pressure against the local clearance, and of the slow-variation scale of the gap:
+pressure and of the slow-variation scale of the gap, each against the thinnest film of the
+period, the crest clearance m = b - |a| (where the averages' h^-n weights sit when the
+crests nearly touch, b -> |a|):
 
-    E = max_x [ (2 |F_1|/(k s))^2 + (|b'|/(k s))^2 ]   (times SAFETY = 3, measured),
+    E = max_x [ (2 |F_1|/(k m))^2 + (|b'|/(k m))^2 ]   (times SAFETY = 2, measured),
     F_1 = <F cos theta> = lam ( -a/s^3 + (3/2) h* a b / s^5 ),
 
 added to the Richardson estimate of the discretisation (every-other-node mesh). The bound is
@@ -43,10 +45,15 @@ from ..solution import Solution
 __all__ = ["homogenised_error", "solve_homogenised"]
 
 LOAD = 4.0 / 3.0
-# measured error / E against the full model (tol 1e-9): 0.04-1.03 on (lam, alpha, beta) =
-# (100, .1, 1), (1000, .6, 4), (1000, .1, 4), (5, .1, 1), (5, .05, 1), (20, .05, 2),
-# (1e4, .02, 10), (2, .1, .5), (1, .3, .3): the estimate is 3 E
-SAFETY = 3.0
+# measured error / E (E without SAFETY) against the full model at tol 1e-10: 0.02-1.01 over 28
+# scenes, (lam, alpha, beta) = (100, .1, 1), (1000, .6, 4), (1000, .1, 4), (5, .1, 1),
+# (5, .05, 1), (20, .05, 2), (1e4, .02, 10), (2, .1, .5), (1, .3, .3), lam {3, 5, 20} x alpha
+# {.02, .05} x beta {4, 10}, (8, .03, 10), (100, .05, 10), (1000, .05, 10), (3, .05, 6),
+# (2, .02, 2), (50, .02, 10), (10, .05, 8); largest at beta = 10, lam = 100-1000 (1.01,
+# 0.97). With the clearance s = sqrt(b^2 - a^2) in place of m the ratio reached 6.6 at
+# beta = 10 (the estimate was up to 2x below the error after its factor 3). The estimate is
+# 2 E (benchmarks/auto_homogenised.py measures error/estimate on a further 24 scenes).
+SAFETY = 2.0
 
 
 def _averages(b, a):
@@ -235,8 +242,8 @@ def homogenised_error(x, z, params: Params) -> float:
     F = _flux(b, H, params.lam, a)[0]
     bp = F + 2.0 * x
     F1 = params.lam * (-a / s**3 + 1.5 * H * a * b / s**5)
-    kk = params.k
-    return SAFETY * float(np.max((2.0 * np.abs(F1) / (kk * s)) ** 2 + (np.abs(bp) / (kk * s)) ** 2))
+    km = params.k * (b - a)  # k times the crest clearance m
+    return SAFETY * float(np.max((2.0 * np.abs(F1) / km) ** 2 + (np.abs(bp) / km) ** 2))
 
 
 def _rel(q, qc):

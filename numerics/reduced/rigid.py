@@ -109,8 +109,11 @@ def _expansion(lam: float):
             f"lam must be >= {LAM_MIN:.4g} for model='rigid' (the small-deformation "
             f"expansion in Lambda0^2 breaks down below), got {lam!r}"
         )
-    C0 = (L0 * lam * lam / 48.0) ** (2.0 / 7.0)
-    t = (lam / (6.0 * C0**2.5)) ** 2
+    # C0 = (L0 lam^2/48)^(2/7) and t = (lam/(6 C0^(5/2)))^2 = (1/36)(48/L0)^(10/7) lam^(-6/7),
+    # written as powers of lam alone: no intermediate (lam^2, C0^(5/2)) overflows at any
+    # double lam (lam = 1e300: C0 = 6e170)
+    C0 = (L0 / 48.0) ** (2.0 / 7.0) * lam ** (4.0 / 7.0)
+    t = (48.0 / L0) ** (10.0 / 7.0) / 36.0 * lam ** (-6.0 / 7.0)
     return C0, t
 
 
@@ -142,7 +145,7 @@ def solve_rigid(params: Params, tol: float = 1e-8) -> Solution:
     H = S0 * C0 * (1.0 + H1 * t)
     X = np.linspace(-30.0, 30.0, 601)
     x = math.sqrt(C) * X
-    p = lam / (6.0 * C**1.5) * (-2.0 * X / (1.0 + X * X) ** 2)
+    p = lam / 6.0 / C**1.5 * (-2.0 * X / (1.0 + X * X) ** 2)
     h = C * (1.0 + X * X) + p
     load = 4.0 / 3.0  # imposed (the expansion satisfies it to O(t^2))
     return Solution(

@@ -18,18 +18,20 @@ point of a line is submitted when its neighbour finishes.
 Executors. Any ``concurrent.futures.Executor``: a process pool by default (``workers``
 processes, the CPU count by default; ``workers=1`` runs in this process); a Dask
 ``distributed.Client`` works unchanged (it is used through ``client.get_executor()``), which
-is the way past one machine. Tasks are pure functions of picklable arguments and return
-their result to the client; only the client writes, so the workers need no shared disk.
+is the way past one machine. Tasks (:mod:`softlube.numerics.sweeps.point`) are pure functions
+of picklable arguments and return their result to the client; only the client writes, so
+the workers need no shared disk. The pool's workers ignore Ctrl-C and exit when the sweep's
+process dies; an interrupted sweep stops them (:mod:`softlube.numerics.sweeps.pool`).
 
 Store. With ``store=DIR`` every result is written as soon as it arrives, atomically, keyed by
-params + (model, method, tol, version, solver settings) (:mod:`softlube.numerics.sweeps.store`). A rerun skips the points whose
-record exists for the same key and recomputes nothing else; a different tol, method or
-version is a different key, so a result computed with other settings is never reused.
-Each record holds ``Solution.to_dict()`` plus the profile scalars h_min, h_center = h(0) and
-p_max (the arrays are not stored). Failed points are recorded with their error (type,
-message, ConvergenceError diagnostics)
-and are not retried on rerun unless ``retry_failed=True``. The continuation path is not part
-of the key: a warm-started solve agrees with a cold one to tol (tests/test_sweep.py).
+params + (model, method, tol, version, solver settings) (:mod:`softlube.numerics.sweeps.store`).
+A rerun skips the points whose record exists for the same key and recomputes nothing else; a
+different tol, method or version is a different key, so a result computed with other
+settings is never reused. Each record holds ``Solution.to_dict()`` plus the profile scalars
+h_min, h_center = h(0) and p_max (the arrays are not stored). Failed points are recorded
+with their error (type, message, ConvergenceError diagnostics) and are not retried on rerun
+unless ``retry_failed=True``. The continuation path is not part of the key: a warm-started
+solve agrees with a cold one to tol (tests/test_sweep.py).
 
 Progress: a tqdm bar on stderr when tqdm is installed and stderr is a terminal
 (``progress=True`` forces it, ``False`` silences it).
@@ -38,25 +40,20 @@ Progress: a tqdm bar on stderr when tqdm is installed and stderr is a terminal
 from __future__ import annotations
 
 import concurrent.futures as cf
-import dataclasses
-import hashlib
 import itertools
-import json
 import math
-import os
+import numbers
 import sys
 import time
-import traceback
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from ..errors import ConvergenceError
-from ..params import Params
+from ..params import Params, check_finite
 from ..settings import DEFAULT_SETTINGS, SolverSettings
-from ..solve import METHODS, MODELS, OWN_SOLVER_MODELS, TOL_RANGE, solve
-from .store import SweepStore, point_key
+from ..solve import METHODS, MODELS, OWN_SOLVER_MODELS, TOL_RANGE
+from .point import coarsened_start, solve_point
+from .pool import InlineExecutor, make_executor, stop_pool
+from .store import SweepStore, key_settings, point_key
 
 __all__ = ["Grid", "InlineExecutor", "SweepResult", "load_dataframe", "load_records", "sweep"]
 
@@ -75,27 +72,17 @@ class Grid:
     def __post_init__(self):
         for name in _AXES:
             v = getattr(self, name)
-            vals = (v,) if isinstance(v, (int, float)) else tuple(v)
+            if isinstance(v, (str, bytes)):  # not iterated character by character
+                raise ValueError(f"{name} must be a number or a list of numbers, got {v!r}")
+            vals = (v,) if isinstance(v, numbers.Real) else tuple(v)
             if not vals:
                 raise ValueError(f"{name} must list at least one value")
-            object.__setattr__(self, name, tuple(float(x) for x in vals))
+            object.__setattr__(self, name, tuple(check_finite(f"{name} values", x) for x in vals))
 
     def points(self) -> tuple[Params, ...]:
         return tuple(
             Params(*c) for c in itertools.product(self.lam, self.alpha, self.beta, self.phase)
         )
-
-
-class InlineExecutor(cf.Executor):
-    """Runs each task at submit time in this process (``workers=1``; debugging)."""
-
-    def submit(self, fn, /, *args, **kwargs):
-        fut = cf.Future()
-        try:
-            fut.set_result(fn(*args, **kwargs))
-        except BaseException as exc:
-            fut.set_exception(exc)
-        return fut
 
 
 @dataclass(frozen=True)
@@ -164,7 +151,7 @@ def _as_points(grid) -> tuple[Params, ...]:
         if unknown:
             raise ValueError(f"grid keys must be among {', '.join(_AXES)}, got {sorted(unknown)}")
         return Grid(**grid).points()
-    if isinstance(grid, Iterable):
+    if isinstance(grid, Iterable) and not isinstance(grid, (str, bytes)):
         pts = tuple(grid)
         bad = [p for p in pts if not isinstance(p, Params)]
         if bad:
@@ -184,70 +171,6 @@ def _lines(points, along: str) -> list[list[int]]:
         groups.setdefault(tuple(getattr(p, a) for a in others), {}).setdefault(getattr(p, along), i)
     reverse = along == "lam"
     return [[g[v] for v in sorted(g, reverse=reverse)] for g in groups.values()]
-
-
-def _error_record(exc: BaseException) -> dict:
-    err = {"type": type(exc).__name__, "message": getattr(exc, "message", None) or str(exc)}
-    if isinstance(exc, ConvergenceError):
-        err["diagnostics"] = exc.diagnostics()
-    else:
-        err["traceback"] = "".join(traceback.format_exception(exc))[-4000:]
-    return err
-
-
-def solve_point(
-    params: Params, tol: float, method: str, model: str, settings: SolverSettings, start=None
-):
-    """One sweep task: solve ``params`` from ``start`` (the neighbour's Solution, or None;
-    :func:`solve` falls back to its own start if that path fails), never raising for a failed
-    solve. Returns (status, result dict | None, error dict | None, start label,
-    Solution | None)."""
-    label = "cold" if start is None else "neighbour"
-    try:
-        sol = solve(params, tol=tol, method=method, model=model, start=start, settings=settings)
-    except Exception as exc:  # recorded, not dropped: the sweep goes on
-        return "failed", None, _error_record(exc), label, None
-    return "ok", {**sol.to_dict(), **profile_scalars(sol)}, None, label, sol
-
-
-def profile_scalars(sol) -> dict:
-    """Scalars of the profile kept with each record (the arrays are not stored): h_min =
-    min h, h_center = h(0) (interpolated), p_max = max p, at the solution's nodes."""
-    x, h, p = np.asarray(sol.x), np.asarray(sol.h), np.asarray(sol.p)
-    return {
-        "h_min": float(h.min()),
-        "h_center": float(np.interp(0.0, x, h)),
-        "p_max": float(p.max()),
-    }
-
-
-def coarsened_start(sol):
-    """The neighbour's solution on every other node (ends kept), as the start of the next
-    point. ``solve`` first re-solves the start on its own nodes; the neighbour's mesh is
-    refined to the user's tol, finer than the path needs, so re-solving there costs more than
-    the iterations it saves (benchmarks/sweep_continuation.py, tol 1e-7, a 10-point lam line at
-    alpha = 0.1, least of 3: CPU s full-mesh start / coarsened / independent = 0.70 / 0.30 /
-    0.58 at beta = 1 and 1.71 / 0.85 / 4.26 at beta = 4). The answer is unchanged: the target is
-    refined to tol either way."""
-    if sol is None or sol.x is None or np.size(sol.x) < 7:
-        return sol
-    k = np.arange(0, sol.x.size, 2)
-    if k[-1] != sol.x.size - 1:
-        k = np.append(k, sol.x.size - 1)
-    return dataclasses.replace(
-        sol,
-        x=sol.x[k],
-        p=sol.p[k],
-        h=sol.h[k],
-        cumulative_drag_values=None,
-        cumulative_lift_values=None,
-    )
-
-
-def settings_digest(settings: SolverSettings) -> str:
-    """SHA-256 (16 hex digits) of the solver settings' field values: part of the key."""
-    body = json.dumps(dataclasses.asdict(settings), sort_keys=True, default=repr)
-    return hashlib.sha256(body.encode()).hexdigest()[:16]
 
 
 def _progress_bar(total, progress):
@@ -275,20 +198,99 @@ def _checked_tol(tol) -> float:
     return t
 
 
-def _executor(executor, workers, n_tasks):
-    """(executor, owned): the given one (a Dask Client through get_executor()), or a new one."""
-    if executor is not None:
-        if not isinstance(executor, cf.Executor) and hasattr(executor, "get_executor"):
-            return executor.get_executor(), False
-        if not hasattr(executor, "submit"):
-            raise TypeError(
-                f"executor must be a concurrent.futures.Executor, got {type(executor).__name__}"
-            )
-        return executor, False
-    n = workers or os.cpu_count() or 1
-    if n == 1 or n_tasks <= 1:
-        return InlineExecutor(), True
-    return cf.ProcessPoolExecutor(max_workers=min(n, n_tasks)), True
+def _check_options(along, method, model, settings, workers) -> None:
+    """ValueError/TypeError for a bad option, before any point is attempted."""
+    if along not in ("lam", "beta"):
+        raise ValueError(f"along must be 'lam' or 'beta', got {along!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    models = [*MODELS, *OWN_SOLVER_MODELS]
+    if model not in models:
+        raise ValueError(f"model must be one of {', '.join(models)}, got {model!r}")
+    if not isinstance(settings, SolverSettings):
+        raise TypeError(f"settings must be a SolverSettings, got {type(settings).__name__}")
+    if workers is not None and (
+        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
+    ):
+        raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+
+
+def _stored(st, keys, retry_failed) -> dict[str, dict]:
+    """The records already in the store for these keys (failed ones unless retried)."""
+    records = {}
+    if st is not None:
+        for k in set(keys):
+            rec = st.read(k)
+            if rec is not None and (rec["status"] == "ok" or not retry_failed):
+                records[k] = rec
+    return records
+
+
+@dataclass
+class _Run:
+    """One sweep run's state: the points to solve, line by line, and what came back."""
+
+    points: tuple
+    keys: list
+    settings: dict
+    solve_args: tuple  # (tol, method, model, SolverSettings)
+    lines: list  # indices of the points still to solve, by line
+    store: SweepStore | None
+    records: dict
+    continuation: bool
+    keep_solutions: bool
+    bar: object = None
+    solutions: dict = field(default_factory=dict)
+    computed: int = 0
+
+    def submit(self, pool, pending, li, pos, start) -> None:
+        i = self.lines[li][pos]
+        fut = pool.submit(solve_point, self.points[i], *self.solve_args, start)
+        pending[fut] = (li, pos)
+
+    def finish(self, i, outcome) -> None:
+        """Record (and store) point i's outcome (solve_point's return value)."""
+        status, result, error, start_label, sol = outcome
+        rec = {
+            "key": self.keys[i],
+            "params": self.points[i].to_dict(),
+            "settings": self.settings,
+            "status": status,
+            "result": result,
+            "error": error,
+            "start": start_label,
+        }
+        if self.store is not None:
+            self.store.write(rec)
+            rec = self.store.read(self.keys[i]) or rec
+        self.records[self.keys[i]] = rec
+        self.computed += 1
+        if self.keep_solutions and sol is not None:
+            self.solutions[self.points[i]] = sol
+        if self.bar is not None:
+            self.bar.update(1)
+
+    def run(self, pool) -> None:
+        """Solve every line: each point of a line from its neighbour's solution, the lines in
+        parallel (one at a time on an inline executor, so that each result is written before
+        the next point is solved: an interrupted serial run keeps its finished points)."""
+        pending = {}  # future -> (line number, position in line)
+        window = 1 if isinstance(pool, InlineExecutor) else len(self.lines)
+        next_line = min(window, len(self.lines))
+        for li in range(next_line):
+            self.submit(pool, pending, li, 0, None)
+        while pending:
+            done, _ = cf.wait(list(pending), return_when=cf.FIRST_COMPLETED)
+            for fut in done:
+                li, pos = pending.pop(fut)
+                outcome = fut.result()
+                self.finish(self.lines[li][pos], outcome)
+                if pos + 1 < len(self.lines[li]):
+                    start = coarsened_start(outcome[4]) if self.continuation else None
+                    self.submit(pool, pending, li, pos + 1, start)
+                elif next_line < len(self.lines):
+                    self.submit(pool, pending, next_line, 0, None)
+                    next_line += 1
 
 
 def sweep(
@@ -327,105 +329,53 @@ def sweep(
         Recompute points recorded as failed (default: keep their record).
     keep_solutions : bool
         Return the full Solutions of the points solved in this run in ``.solutions``.
+
+    An interrupted sweep (KeyboardInterrupt, or the SIGTERM the command line turns into an
+    exception) stops the workers of the pool it owns before the exception goes on
+    (:func:`softlube.numerics.sweeps.pool.stop_pool`); every finished point is already stored.
     """
     t0 = time.perf_counter()
-    if along not in ("lam", "beta"):
-        raise ValueError(f"along must be 'lam' or 'beta', got {along!r}")
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    models = [*MODELS, *OWN_SOLVER_MODELS]
-    if model not in models:
-        raise ValueError(f"model must be one of {', '.join(models)}, got {model!r}")
-    if not isinstance(settings, SolverSettings):
-        raise TypeError(f"settings must be a SolverSettings, got {type(settings).__name__}")
-    if workers is not None and (
-        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
-    ):
-        raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+    _check_options(along, method, model, settings, workers)
     tol = _checked_tol(tol)
-    from ... import __version__
-
-    key_settings = {
-        "model": model,
-        "method": method,
-        "tol": tol,
-        "version": __version__,
-        "solver_settings": settings_digest(settings),
-    }
     points = _as_points(grid)
-    keys = [point_key(p.to_dict(), key_settings) for p in points]
+    ks = key_settings(model, method, tol, settings)
+    keys = [point_key(p.to_dict(), ks) for p in points]
     st = SweepStore(store) if store is not None else None
-    records: dict[str, dict] = {}
-    if st is not None:
-        for k in set(keys):
-            rec = st.read(k)
-            if rec is not None and (rec["status"] == "ok" or not retry_failed):
-                records[k] = rec
+    records = _stored(st, keys, retry_failed)
     reused = len(records)
-    todo_lines = [[i for i in line if keys[i] not in records] for line in _lines(points, along)]
-    todo_lines = [ln for ln in todo_lines if ln]
-    n_todo = sum(len(ln) for ln in todo_lines)
-    bar = _progress_bar(n_todo, progress)
-    solutions, computed = {}, 0
-    pool, owned = _executor(executor, workers, len(todo_lines)) if n_todo else (None, False)
-    finished = False
-    try:
-        pending = {}  # future -> (line number, position in line)
-
-        def submit(li, pos, start):
-            i = todo_lines[li][pos]
-            fut = pool.submit(solve_point, points[i], tol, method, model, settings, start)
-            pending[fut] = (li, pos)
-
-        # An inline executor runs a task inside submit(): start one line at a time there, so
-        # each result is written before the next point is solved (an interrupted serial run
-        # keeps its finished points). A pool gets every line at once.
-        window = 1 if isinstance(pool, InlineExecutor) else len(todo_lines)
-        next_line = min(window, len(todo_lines))
-        for li in range(next_line):
-            submit(li, 0, None)
-        while pending:
-            done, _ = cf.wait(list(pending), return_when=cf.FIRST_COMPLETED)
-            for fut in done:
-                li, pos = pending.pop(fut)
-                i = todo_lines[li][pos]
-                status, result, error, start_label, sol = fut.result()
-                rec = {
-                    "key": keys[i],
-                    "params": points[i].to_dict(),
-                    "settings": key_settings,
-                    "status": status,
-                    "result": result,
-                    "error": error,
-                    "start": start_label,
-                }
-                if st is not None:
-                    st.write(rec)
-                    rec = st.read(keys[i]) or rec
-                records[keys[i]] = rec
-                computed += 1
-                if keep_solutions and sol is not None:
-                    solutions[points[i]] = sol
-                if bar is not None:
-                    bar.update(1)
-                if pos + 1 < len(todo_lines[li]):
-                    submit(li, pos + 1, coarsened_start(sol) if continuation else None)
-                elif next_line < len(todo_lines):
-                    submit(next_line, 0, None)
-                    next_line += 1
-        finished = True
-    finally:
-        if bar is not None:
-            bar.close()
-        if owned and pool is not None:  # interrupted: do not wait for the running points
-            pool.shutdown(wait=finished, cancel_futures=True)
+    lines = [[i for i in line if keys[i] not in records] for line in _lines(points, along)]
+    lines = [ln for ln in lines if ln]
+    run = _Run(
+        points,
+        keys,
+        ks,
+        (tol, method, model, settings),
+        lines,
+        st,
+        records,
+        continuation,
+        keep_solutions,
+    )
+    if lines:
+        run.bar = _progress_bar(sum(len(ln) for ln in lines), progress)
+        pool, owned = make_executor(executor, workers, len(lines))
+        try:
+            run.run(pool)
+        except BaseException:
+            if owned:  # interrupted: do not wait for the points being computed
+                stop_pool(pool)
+            raise
+        finally:
+            if run.bar is not None:
+                run.bar.close()
+        if owned:
+            pool.shutdown(wait=True)
     ordered = tuple(records[k] for k in dict.fromkeys(keys))
-    failed = sum(r["status"] != "ok" for r in ordered)
     return SweepResult(
         records=ordered,
-        computed=computed,
+        computed=run.computed,
         reused=reused,
-        failed=failed,
+        failed=sum(r["status"] != "ok" for r in ordered),
         wall_s=time.perf_counter() - t0,
-        solutions=solutions,
+        solutions=run.solutions,
     )

@@ -29,6 +29,7 @@ import os
 import time
 
 from ...numerics import Params
+from ...numerics.files import open_atomic
 from . import scaling, stability_map, work_precision
 
 __all__ = ["SUITES", "run_bench"]
@@ -80,20 +81,16 @@ def _clean(v):
 
 
 def _write_json(path, data):
-    tmp = f"{path}.tmp"
-    with open(tmp, "w") as f:
+    with open_atomic(path) as f:
         json.dump(_clean(data), f, indent=1)
-    os.replace(tmp, path)
 
 
 def _write_csv(path, rows, keys):
-    tmp = f"{path}.tmp"
-    with open(tmp, "w", newline="") as f:
+    with open_atomic(path, newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in keys})
-    os.replace(tmp, path)
 
 
 def _pyplot():

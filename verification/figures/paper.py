@@ -18,12 +18,12 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import NamedTuple
 
+from ...numerics.files import open_atomic
 from . import data as fd
 from . import plots as fp
 from . import profiles as fpr
@@ -163,18 +163,15 @@ FIGURES: dict[str, FigureSpec] = {
 
 def _write_csv(path: Path, rows):
     keys = list(dict.fromkeys(k for r in rows for k in r))
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    with open(tmp, "w", newline="") as fh:
+    with open_atomic(path, newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=keys)
         w.writeheader()
         w.writerows(rows)
-    os.replace(tmp, path)
 
 
 def _write_json(path: Path, obj):
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(obj, indent=1, default=float))
-    os.replace(tmp, path)
+    with open_atomic(path) as fh:
+        fh.write(json.dumps(obj, indent=1, default=float))
 
 
 def _save(spec: FigureSpec, data, out: Path, wall_s: float) -> list[Path]:
@@ -200,6 +197,33 @@ def _save(spec: FigureSpec, data, out: Path, wall_s: float) -> list[Path]:
     return [*files, out / f"{spec.name}.json"]
 
 
+_META_KEYS = {
+    "name": str,
+    "title": str,
+    "shows": str,
+    "findings": list,
+    "wall_s": float,
+    "files": list,
+}
+
+
+def _figure_meta(path: Path, name: str) -> dict | None:
+    """The NAME.json that :func:`_save` wrote for figure ``name``, or None (absent, or any
+    other file: unreadable, not JSON, another shape, another figure's name)."""
+    try:
+        m = json.loads(path.read_text()) if path.is_file() else None
+    except (OSError, ValueError, RecursionError):
+        return None
+    ok = (
+        isinstance(m, dict)
+        and m.get("name") == name
+        and all(
+            isinstance(m.get(k), (int, float) if t is float else t) for k, t in _META_KEYS.items()
+        )
+    )
+    return m if ok else None
+
+
 def write_index(out) -> Path:
     """INDEX.md from every NAME.json of a registered figure in ``out``."""
     out = Path(out)
@@ -214,10 +238,9 @@ def write_index(out) -> Path:
     ]
     total = 0.0
     for name in FIGURES:
-        f = out / f"{name}.json"
-        if not f.exists():
+        m = _figure_meta(out / f"{name}.json", name)
+        if m is None:  # not drawn yet, or a file softlube did not write (foreign NAME.json)
             continue
-        m = json.loads(f.read_text())
         total += m["wall_s"]
         lines += [
             f"## {m['title']} (`{name}.png`)",
