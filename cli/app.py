@@ -29,12 +29,8 @@ maps them to exit codes). Every subcommand gets ``-v/--verbose``.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import logging
-import os
-import signal
 import sys
-import threading
 import warnings
 from collections.abc import Callable
 from typing import NamedTuple
@@ -47,6 +43,7 @@ from . import sweep as cli_sweep
 from . import verify as verify_cli
 from .output import format_table, json_line
 from .paths import check_outputs
+from .process import Terminated, sigterm_raises, silence_stdout, stdout_fails
 from .refusals import refuse_ignored
 
 __all__ = [
@@ -351,9 +348,10 @@ def _report_failure(a, exc) -> int:
 
 
 def _dispatch(argv: list[str]) -> int:
-    from ..numerics import ConvergenceError
-
     a = _build_parser().parse_args(_with_default_command(argv))
+    # after parsing: --help and --version end above without importing numpy or the solvers
+    from ..numerics.errors import ConvergenceError
+
     undo_logging = _configure_logging(a.verbose)
     try:
         if a.verbose < 2:  # numpy's overflow/invalid-value chatter is not for users
@@ -370,55 +368,17 @@ def _dispatch(argv: list[str]) -> int:
         undo_logging()
 
 
-class Terminated(BaseException):
-    """SIGTERM, raised in the main thread (like KeyboardInterrupt for SIGINT), so that
-    ``finally`` blocks run: a sweep stops its workers, temporaries are removed."""
-
-
-def _raise_terminated(signum, frame):
-    raise Terminated
-
-
-@contextlib.contextmanager
-def _sigterm_raises():
-    """While running, SIGTERM raises :class:`Terminated` (only the main thread can set a
-    handler; elsewhere, e.g. main() called from a thread, the handler is left alone)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    old = signal.signal(signal.SIGTERM, _raise_terminated)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, old)
-
-
-def _silence_stdout() -> None:
-    """Point stdout at devnull, so that the interpreter's final flush of what could not be
-    written does not raise again at exit."""
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, sys.stdout.fileno())
-
-
-def _stdout_fails() -> bool:
-    try:
-        sys.stdout.flush()
-    except OSError:
-        return True
-    return False
-
-
 def main(argv=None) -> int:
     """Run the command line; returns the exit code (``SystemExit`` from --help/--version and
     usage errors propagates, as argparse does)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        with _sigterm_raises(), warnings.catch_warnings():
+        with sigterm_raises(), warnings.catch_warnings():
             code = _dispatch(argv)
             sys.stdout.flush()  # a closed pipe shows up here, not at interpreter exit
     except BrokenPipeError:
         # the reader went away (`softlube | head -1`): stop quietly
-        _silence_stdout()
+        silence_stdout()
         return EXIT_BROKEN_PIPE
     except KeyboardInterrupt:  # Ctrl-C: one line, the shell's code for SIGINT, no traceback
         print("softlube: interrupted", file=sys.stderr)
@@ -427,8 +387,8 @@ def main(argv=None) -> int:
         print("softlube: terminated", file=sys.stderr)
         return EXIT_TERMINATED
     except OSError as exc:  # a write failed: a full disk, stdout on /dev/full
-        if _stdout_fails():
-            _silence_stdout()
+        if stdout_fails():
+            silence_stdout()
         where = f" ({exc.filename})" if exc.filename else " (stdout)"
         print(f"softlube: error: cannot write{where}: {exc.strerror or exc}", file=sys.stderr)
         return EXIT_WRITE_FAILED

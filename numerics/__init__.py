@@ -25,8 +25,12 @@ Layout (folders are layers; each module has one job; docs/design.md is the desig
 params, settings, errors, solution, path, relative_error
     the records: parameters, every budget and tolerance, the errors a failed solve raises,
     the result, the path it took; the relative error every comparison uses.
-solve, physical, reference_problems
-    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets.
+solve, physical, reference_problems, plotting
+    the public dispatch; SI units <-> (lam, alpha, beta); the shared parameter sets; plots
+    of a solution and of a sweep (``Solution.plot``, matplotlib imported on first use).
+overflow, files
+    inputs whose arithmetic overflows doubles refused as ValueError (``solve``); atomic
+    file writes from a new random O_EXCL temporary (what every writer uses).
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/
@@ -43,7 +47,7 @@ sweeps/
     resumable parameter sweeps on any Executor.
 """
 
-from .errors import ConvergenceError, NonUniqueSolutionError
+from .errors import ConvergenceError, NonUniqueSolutionError, Status
 from .params import Params
 from .path import PathStep, SolvePath
 from .reduced.dry_contact import DryContact, dry_contact
@@ -63,6 +67,7 @@ __all__ = [
     "Solution",
     "SolvePath",
     "SolverSettings",
+    "Status",
     "dry_contact",
     "solve",
 ]

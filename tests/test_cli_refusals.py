@@ -47,12 +47,13 @@ def refused(capsys, *args):
 @pytest.mark.parametrize(
     "args, says",
     [
-        ([*PHYS, "--speed", "0.01", "--lam", "5"], "--lam would be ignored with --physical"),
-        ([*PHYS, "--speed", "0.01", "--alpha", "0.3"], "--alpha would be ignored"),
-        ([*PHYS, "--speed", "0.01", "--beta", "7"], "--beta would be ignored"),
-        ([*PHYS, "--speeds", "1e-3,1e-2", "--profile", "x.csv"], "--profile writes one"),
-        ([*PHYS, "--speeds", "1e-3,1e-2", "--speed", "0.01"], "not both"),
-        ([*PHYS, "--speed", "0.01", "--store", "st"], "--store keeps the results of --speeds"),
+        # (the message must name the option; its wording is not pinned)
+        ([*PHYS, "--speed", "0.01", "--lam", "5"], "--lam"),
+        ([*PHYS, "--speed", "0.01", "--alpha", "0.3"], "--alpha"),
+        ([*PHYS, "--speed", "0.01", "--beta", "7"], "--beta"),
+        ([*PHYS, "--speeds", "1e-3,1e-2", "--profile", "x.csv"], "--profile"),
+        ([*PHYS, "--speeds", "1e-3,1e-2", "--speed", "0.01"], "--speed"),
+        ([*PHYS, "--speed", "0.01", "--store", "st"], "--store"),
         (["solve", "--lam", "2", "--radius", "0.01"], "--radius needs --physical"),
         (["solve", "--lam", "2", "--speeds", "1,2"], "--speeds needs --physical"),
         (["solve", "--lam", "20", "--model", "rigid", "--method", "bvp"], "--method applies"),

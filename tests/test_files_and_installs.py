@@ -47,23 +47,25 @@ def test_every_rename_over_an_output_starts_from_a_random_o_excl_temporary():
 
 
 def _plant(target: Path, old_name: str) -> Path:
-    victim = target.parent / "victim.txt"
+    victim = target.parent / f"victim-{old_name}.txt"
     victim.write_text("precious")
     (target.parent / old_name).symlink_to(victim)
     return victim
 
 
 def test_profile_writer_never_follows_a_planted_symlink(tmp_path):
-    from softlube.cli.output import write_profile
+    from softlube.cli.profile import write_profile
 
     sol = n.solve(n.Params(2.0, 0.1, 0.0), tol=1e-4)
     for name in ("p.csv", "p.npz"):
         out = tmp_path / name
         victim = _plant(out, f".{name}.tmp{os.getpid()}")
+        sidecar = _plant(tmp_path / f"{name}.json", f".{name}.json.tmp{os.getpid()}")
         write_profile(out, sol, version="test")
-        assert victim.read_text() == "precious"
+        assert victim.read_text() == "precious" and sidecar.read_text() == "precious"
         assert out.stat().st_size > 100
-        victim.unlink()
+        for f in tmp_path.iterdir():
+            f.unlink()
 
 
 def test_report_and_figure_data_writers_never_follow_a_planted_symlink(tmp_path):

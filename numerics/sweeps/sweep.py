@@ -33,6 +33,10 @@ with their error (type, message, ConvergenceError diagnostics) and are not retri
 unless ``retry_failed=True``. The continuation path is not part of the key: a warm-started
 solve agrees with a cold one to tol (tests/test_sweep.py).
 
+Interruption: a KeyboardInterrupt (or the exception the command line raises for SIGTERM)
+stops the workers of the pool the sweep owns before it goes on
+(:func:`softlube.numerics.sweeps.pool.stop_pool`); every finished point is already stored.
+
 Progress: a tqdm bar on stderr when tqdm is installed and stderr is a terminal
 (``progress=True`` forces it, ``False`` silences it).
 """
@@ -50,7 +54,7 @@ from dataclasses import dataclass, field
 
 from ..params import Params, check_finite
 from ..settings import DEFAULT_SETTINGS, SolverSettings
-from ..solve import METHODS, MODELS, OWN_SOLVER_MODELS, TOL_RANGE
+from ..solve import METHODS, MODELS, TOL_RANGE
 from .point import coarsened_start, solve_point
 from .pool import InlineExecutor, make_executor, stop_pool
 from .store import SweepStore, key_settings, point_key
@@ -108,6 +112,19 @@ class SweepResult:
     def to_dataframe(self):
         """The rows as a pandas DataFrame (requires pandas)."""
         return _dataframe(self.rows())
+
+    def plot(self, ax=None, *, x: str | None = None, y: str = "mu"):
+        """``y`` (a result scalar: mu, c, h_star, h_min, ...) against ``x`` (default: the
+        first of lam, alpha, beta, phase that varies) with one line per value of
+        the other parameters (:func:`softlube.numerics.plotting.plot_sweep`: log axes for
+        lam and for a positive y spanning more than a decade, failed points marked).
+        Returns the matplotlib Axes; ``ax=None`` makes a new figure."""
+        from ..plotting import plot_sweep
+
+        rows = self.rows()
+        if x is None:
+            x = next((k for k in _AXES if len({r[k] for r in rows}) > 1), "lam")
+        return plot_sweep(rows, ax, x=x, y=y)
 
 
 def _flatten(rec: dict) -> dict:
@@ -204,7 +221,7 @@ def _check_options(along, method, model, settings, workers) -> None:
         raise ValueError(f"along must be 'lam' or 'beta', got {along!r}")
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    models = [*MODELS, *OWN_SOLVER_MODELS]
+    models = [name for name, spec in MODELS.items() if not spec.reduced]
     if model not in models:
         raise ValueError(f"model must be one of {', '.join(models)}, got {model!r}")
     if not isinstance(settings, SolverSettings):
@@ -293,6 +310,26 @@ class _Run:
                     next_line += 1
 
 
+def _execute(run: _Run, executor, workers, progress) -> None:
+    """Run ``run`` on the executor (the given one, or one owned here: stopped at once if the
+    run is interrupted, so the points being computed are not waited for)."""
+    if not run.lines:
+        return
+    run.bar = _progress_bar(sum(len(ln) for ln in run.lines), progress)
+    pool, owned = make_executor(executor, workers, len(run.lines))
+    try:
+        run.run(pool)
+    except BaseException:
+        if owned:
+            stop_pool(pool)
+        raise
+    finally:
+        if run.bar is not None:
+            run.bar.close()
+    if owned:
+        pool.shutdown(wait=True)
+
+
 def sweep(
     grid,
     executor=None,
@@ -330,9 +367,7 @@ def sweep(
     keep_solutions : bool
         Return the full Solutions of the points solved in this run in ``.solutions``.
 
-    An interrupted sweep (KeyboardInterrupt, or the SIGTERM the command line turns into an
-    exception) stops the workers of the pool it owns before the exception goes on
-    (:func:`softlube.numerics.sweeps.pool.stop_pool`); every finished point is already stored.
+    An interrupted sweep stops the workers of the pool it owns (module docstring).
     """
     t0 = time.perf_counter()
     _check_options(along, method, model, settings, workers)
@@ -344,32 +379,10 @@ def sweep(
     records = _stored(st, keys, retry_failed)
     reused = len(records)
     lines = [[i for i in line if keys[i] not in records] for line in _lines(points, along)]
-    lines = [ln for ln in lines if ln]
-    run = _Run(
-        points,
-        keys,
-        ks,
-        (tol, method, model, settings),
-        lines,
-        st,
-        records,
-        continuation,
-        keep_solutions,
-    )
-    if lines:
-        run.bar = _progress_bar(sum(len(ln) for ln in lines), progress)
-        pool, owned = make_executor(executor, workers, len(lines))
-        try:
-            run.run(pool)
-        except BaseException:
-            if owned:  # interrupted: do not wait for the points being computed
-                stop_pool(pool)
-            raise
-        finally:
-            if run.bar is not None:
-                run.bar.close()
-        if owned:
-            pool.shutdown(wait=True)
+    solve_args = (tol, method, model, settings)
+    run = _Run(points, keys, ks, solve_args, [ln for ln in lines if ln], st, records,
+               continuation, keep_solutions)  # fmt: skip
+    _execute(run, executor, workers, progress)
     ordered = tuple(records[k] for k in dict.fromkeys(keys))
     return SweepResult(
         records=ordered,
