@@ -19,6 +19,8 @@ from .progress import bar_enabled, progress_bar
 
 __all__ = ["DESCRIPTION", "HELP", "add_arguments", "run"]
 
+SOLVER_TOL = 1e-6  # --solver-tol's default
+
 HELP = "check numerics against asymptotics and the paper's claims (exit 0 iff all pass)"
 DESCRIPTION = """\
 Runs the verification checks (each measured from the full numerics) and prints one line per
@@ -50,9 +52,9 @@ def add_arguments(v) -> None:
     v.add_argument(
         "--solver-tol",
         type=float,
-        default=1e-6,
+        default=None,
         metavar="T",
-        help="relative tolerance for --solver",
+        help=f"relative tolerance for --solver (default: {SOLVER_TOL:g})",
     )
 
 
@@ -94,11 +96,14 @@ def run(a) -> int:
         from ..verification.reference_table import check_solver, load_solver
 
         solver = load_solver(a.solver)
+        tol = SOLVER_TOL if a.solver_tol is None else a.solver_tol
         if bar_enabled(a):
             with progress_bar("verify --solver", unit="scene") as bar:
-                records = check_solver(solver, a.solver_tol, progress=lambda m: bar.update(1))
+                records = check_solver(
+                    solver, tol, progress=lambda m: bar.update(1), stdout_fails=a.json
+                )
         else:
-            records = check_solver(solver, a.solver_tol, progress=_progress)
+            records = check_solver(solver, tol, progress=_progress, stdout_fails=a.json)
     else:
         records = _run_checks(a, registry)
     if a.out:

@@ -33,6 +33,9 @@ reference_problems
     named parameter sets shared by tests, benchmarks and verification.
 plotting
     plots of a solution and of a sweep (matplotlib on first use).
+overflow, files
+    inputs whose arithmetic overflows doubles refused as ValueError (``solve``); atomic
+    file writes from a new random O_EXCL temporary (what every writer uses).
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/

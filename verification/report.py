@@ -5,9 +5,9 @@ matplotlib, imported only when figures are asked for)."""
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
+from ..numerics.files import open_atomic
 from .fit_plots import fit_figure, status_text
 from .records import CheckRecord, jsonable
 
@@ -104,9 +104,8 @@ def write_report(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     data = [r.to_dict() for r in records]
-    tmp = out / f".records.json.tmp{os.getpid()}"
-    tmp.write_text(json.dumps(jsonable(data), indent=1))
-    os.replace(tmp, out / "records.json")
+    with open_atomic(out / "records.json") as fh:
+        fh.write(json.dumps(jsonable(data), indent=1))
     pngs = write_figures(records, out, fmt, dpi) if figures else {}
     lines = ["# softlube verification report", "", table(records, markdown=True), ""]
     for r in records:

@@ -61,7 +61,10 @@ def rigid_gap(lam: float) -> float:
     """C0 = |c| = (L0 lam^2/48)^(2/7) = (pi lam^2/128)^(2/7): the gap of the rigid cylinder
     at leading order (the fixed-load law with L = L0); its flux height is S0 C0 = 4 C0/3.
     The solvers start their paths here at large lam."""
-    return (PI * lam * lam / 128.0) ** (2.0 / 7.0)
+    if lam < 1e150:
+        return (PI * lam * lam / 128.0) ** (2.0 / 7.0)
+    # lam^2 would overflow: the same power of lam alone (finite for every double lam)
+    return (PI / 128.0) ** (2.0 / 7.0) * lam ** (4.0 / 7.0)
 
 
 def rigid_pressure(x, lam: float, C: float):
@@ -124,7 +127,9 @@ def _expansion(lam: float):
             f"expansion in Lambda0^2 breaks down below), got {lam!r}"
         )
     C0 = rigid_gap(lam)
-    t = (lam / (6.0 * C0**2.5)) ** 2
+    # t = (lam/(6 C0^(5/2)))^2 = (1/36)(48/L0)^(10/7) lam^(-6/7), written as a power of lam
+    # alone: C0^(5/2) overflows from lam ~ 1e123 (lam = 1e300: C0 = 9.3e170)
+    t = (48.0 / L0) ** (10.0 / 7.0) / 36.0 * lam ** (-6.0 / 7.0)
     return C0, t
 
 
