@@ -6,8 +6,9 @@ app
     the parser, the subcommand table and :func:`main` (exit codes, signals, logging).
 solve, physical
     ``softlube solve`` in dimensionless and in SI units (``--physical``, ``--speeds``).
-sweep, figures, bench, verify
-    ``softlube sweep``, ``softlube figures``, ``softlube bench``, ``softlube verify``.
+sweep, figures, bench, verify, dry, constants
+    ``softlube sweep``, ``softlube figures``, ``softlube bench``, ``softlube verify``,
+    ``softlube dry``, ``softlube constants``.
 output
     aligned tables, one-line JSON, profile files.
 refusals, paths

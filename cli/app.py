@@ -38,13 +38,15 @@ from collections.abc import Callable
 from typing import NamedTuple
 
 from . import bench as cli_bench
+from . import constants as cli_constants
+from . import dry as cli_dry
 from . import figures as cli_figures
 from . import fit as cli_fit
 from . import physical as cli_physical
 from . import solve as cli_solve
 from . import sweep as cli_sweep
 from . import verify as verify_cli
-from .output import format_table, json_line
+from .output import json_line
 from .paths import check_outputs
 from .process import Terminated, sigterm_raises, silence_stdout, stdout_fails
 from .refusals import refuse_ignored
@@ -106,101 +108,6 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
-# ----------------------------------------------------------------------------- dry, constants
-
-
-def _dry_arguments(ap) -> None:
-    d = cli_solve.DEFAULTS
-    ap.add_argument(
-        "--alpha",
-        type=float,
-        default=d["alpha"],
-        metavar="A",
-        help="pattern half-wavelength a/ell; any finite alpha > 0",
-    )
-    ap.add_argument(
-        "--beta",
-        type=float,
-        default=d["beta"],
-        metavar="B",
-        help="pattern amplitude 2Rb/ell^2; any finite real",
-    )
-    ap.add_argument(
-        "--phase",
-        type=float,
-        default=d["phase"],
-        metavar="F",
-        help="pattern phase, (beta/2) cos(pi x/alpha + phase); any finite real",
-    )
-    ap.add_argument(
-        "--json",
-        action="store_true",
-        help="print ONE JSON object (with the patches) instead of a table",
-    )
-
-
-def _dry_run(a) -> int:
-    from ..numerics import dry_contact
-
-    d = dry_contact(a.alpha, a.beta, a.phase).to_dict()
-    if a.json:
-        print(json_line(d))
-    else:
-        keys = [
-            "alpha",
-            "beta",
-            "phase",
-            "c",
-            "n_patches",
-            "mean_patch_width",
-            "total_contact_width",
-        ]
-        print(format_table([(k, d[k]) for k in keys]))
-    return EXIT_OK
-
-
-def _constants_arguments(ap) -> None:
-    ap.add_argument(
-        "--ahat",
-        type=float,
-        default=None,
-        metavar="A",
-        help="also the finite-pattern coefficients D1, L1, D2_ahat, L2_ahat at "
-        "this pattern scale ahat = alpha/|c|^(1/2); ahat in [1e-6, 10] "
-        "(without it: only the ahat -> 0 constants)",
-    )
-    ap.add_argument(
-        "--json",
-        action="store_true",
-        help="print the whole table as ONE JSON object (exact form, value, "
-        "description, accuracy of each constant) instead of name/value rows",
-    )
-
-
-def _constants_run(a) -> int:
-    from ..asymptotics import constants_table
-
-    table = constants_table(a.ahat)  # ValueError for an ahat outside AHAT_RANGE
-    if a.json:
-        print(json_line(table))
-    else:
-        print(format_table([(k, v["value"]) for k, v in table.items()]))
-    return EXIT_OK
-
-
-_DRY_DESCRIPTION = """\
-The dry (lam -> 0) contact: h = 0 where the bodies touch, p = max(0, c - x^2 - (beta/2)
-cos(pi x/alpha + phase)) with int p dx = 4/3, solved exactly (patch ends by root finding,
-closed-form integrals). Prints c, the number of contact patches, their mean width and the
-total contact width (lengths in units of ell)."""
-
-_CONSTANTS_DESCRIPTION = """\
-The exact (SymPy-derived) asymptotic constants and laws: small-deformation drag and lift
-coefficients, two-scale (ahat -> 0) coefficients, large-lam and small-lam laws, dry scalings.
-The first run derives them (about ten seconds) and caches the table on disk: in $SOFTLUBE_CACHE_DIR if
-set (SOFTLUBE_CACHE_DIR='' disables the cache), else the user cache directory
-($XDG_CACHE_HOME/softlube or ~/.cache/softlube on Linux)."""
-
 COMMANDS: tuple[Command, ...] = (
     Command(
         "solve",
@@ -208,15 +115,13 @@ COMMANDS: tuple[Command, ...] = (
         cli_solve.DESCRIPTION,
         *cli_physical.with_physical(cli_solve.add_arguments, cli_solve.run),
     ),
-    Command(
-        "dry", "the dry (lam -> 0) contact: patches, c", _DRY_DESCRIPTION, _dry_arguments, _dry_run
-    ),
+    Command("dry", cli_dry.HELP, cli_dry.DESCRIPTION, cli_dry.add_arguments, cli_dry.run),
     Command(
         "constants",
-        "exact asymptotic constants (cached on disk)",
-        _CONSTANTS_DESCRIPTION,
-        _constants_arguments,
-        _constants_run,
+        cli_constants.HELP,
+        cli_constants.DESCRIPTION,
+        cli_constants.add_arguments,
+        cli_constants.run,
     ),
     Command("sweep", cli_sweep.HELP, cli_sweep.DESCRIPTION, cli_sweep.add_arguments, cli_sweep.run),
     Command(

@@ -38,12 +38,10 @@ LONG_FUNCTIONS = {
         "the cavitation arclength: replaced by the shared arclength (strategy helper)"
     ),
     ("numerics/solvers/newton.py", "newton"): "solvers: the strategy helper splits it",
-    ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
 }
 
 #: module path relative to the package root -> why it is still long
 LONG_MODULES = {
-    "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",
     "verification/checks/exponents.py": "verification checks: the tests helper splits it",
     "verification/checks/friction.py": "verification checks: the tests helper splits it",
 }
