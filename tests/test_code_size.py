@@ -37,7 +37,6 @@ LONG_FUNCTIONS = {
     ("numerics/solvers/cavitation_arclength.py", "arclength_beta"): (
         "the cavitation arclength: replaced by the shared arclength (strategy helper)"
     ),
-    ("numerics/solvers/newton.py", "newton"): "solvers: the strategy helper splits it",
     ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
 }
 

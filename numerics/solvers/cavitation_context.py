@@ -109,9 +109,10 @@ class CavitationContext:
             z = self._plain(m, z, params, stage, step_tol, max_iter, x_s)
             return self._outer(m, z, params, stage, step_tol, max_iter, x_s, k_w)
 
-    def _plain(self, m, z, params, stage, step_tol, max_iter, x_s):
-        """One Newton solve with the plain midpoint rows (no reformation rows)."""
-        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, 0.0)
+    def _newton(self, m, z, params, stage, step_tol, max_iter, x_s, weight):
+        """One semismooth Newton solve with the reformation rows' weight (0: the plain
+        midpoint rows; an array: the weights held fixed); its iterations are counted."""
+        prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, weight)
         z, it = newton(
             m,
             z,
@@ -125,23 +126,16 @@ class CavitationContext:
         self.iterations += it
         return z
 
+    def _plain(self, m, z, params, stage, step_tol, max_iter, x_s):
+        """One Newton solve with the plain midpoint rows (no reformation rows)."""
+        return self._newton(m, z, params, stage, step_tol, max_iter, x_s, 0.0)
+
     def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
         w = reformation_weights(z, k_w)
         moves = 0
         cav = self.cav
         for _ in range(cav.outer_max + cav.front_moves_max):
-            prob = CavProblem(params, self.p_cav, _P_scale(z), self.eps, x_s, w)
-            z, it = newton(
-                m,
-                z,
-                prob,
-                step_tol=step_tol,
-                max_iter=max_iter,
-                stage=stage,
-                corners=self.corners,
-                settings=self.settings,
-            )
-            self.iterations += it
+            z = self._newton(m, z, params, stage, step_tol, max_iter, x_s, w)
             w_next = reformation_weights(z, k_w)
             if np.abs(w_next - w).max() <= 1e-12:
                 moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding, cav.front_ratio)

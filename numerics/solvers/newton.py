@@ -58,7 +58,6 @@ def newton(
     can stay above step_tol at rounding level); None: the step decides alone."""
     step_tol = settings.newton_step_tol if step_tol is None else step_tol
     max_iter = settings.newton_max_iter if max_iter is None else max_iter
-    sigma, t_min = settings.line_search_decrease, settings.line_search_min
     params = system.params
     z = z0.copy()
     if hasattr(system, "trial"):
@@ -77,26 +76,7 @@ def newton(
     rnorm = np.abs(r).max()
     step = np.inf
     for it in range(1, max_iter + 1):
-        try:
-            dz = system.solve(J, -r)
-        except (np.linalg.LinAlgError, ValueError) as exc:
-            raise ConvergenceError(
-                f"singular Jacobian ({exc})",
-                residual=rnorm,
-                iterations=it,
-                params=params.to_dict(),
-                stage=stage,
-                status=Status.SINGULAR_JACOBIAN,
-            ) from None
-        if not np.all(np.isfinite(dz)):
-            raise ConvergenceError(
-                "non-finite Newton step",
-                residual=rnorm,
-                iterations=it,
-                params=params.to_dict(),
-                stage=stage,
-                status=Status.NON_FINITE_STEP,
-            )
+        dz = _newton_step(system, J, r, rnorm, it, stage)
         t = 1.0
         full = _step(system, dz, z, rnorm, residual_floor)
         log.debug("%s: iteration %d, residual %.3e, step %.3e", stage, it, rnorm, full)
@@ -107,28 +87,10 @@ def newton(
             if full < step_tol or it == max_iter:
                 return NewtonResult(z=z, iterations=it, residual=rnorm, step=full)
             continue
-        while True:
-            z_try = z + t * dz
-            with np.errstate(all="ignore"):
-                r_try, state = trial(z_try)
-                ok = r_try is not None
-                if ok:
-                    rn_try = np.abs(r_try).max()
-                    ok = np.isfinite(rn_try) and (
-                        rn_try <= (1.0 - sigma * t) * rnorm or rn_try < settings.line_search_floor
-                    )
-            if ok:
-                break
-            t *= 0.5
-            if t < t_min:
-                raise ConvergenceError(
-                    f"line search failed (step cut below {t_min:g})",
-                    residual=rnorm,
-                    iterations=it,
-                    params=params.to_dict(),
-                    stage=stage,
-                    status=Status.LINE_SEARCH,
-                )
+        accepted = _line_search(trial, z, dz, rnorm, settings)
+        if accepted is None:
+            raise _failure(system, rnorm, it, stage, settings.line_search_min)
+        t, z_try, r_try, state, rn_try = accepted
         step = t * _step(system, dz, z, rn_try, residual_floor)
         z = z_try
         r, J, rnorm = r_try, jacobian(state), rn_try
@@ -141,6 +103,68 @@ def newton(
         params=params.to_dict(),
         stage=stage,
         status=Status.NEWTON_ITERATIONS,
+    )
+
+
+def _newton_step(system, J, r, rnorm: float, it: int, stage: str) -> np.ndarray:
+    """dz from J dz = -r by the system's linear solve; ConvergenceError if J is singular or
+    the step is not finite."""
+    params = system.params
+    try:
+        dz = system.solve(J, -r)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise ConvergenceError(
+            f"singular Jacobian ({exc})",
+            residual=rnorm,
+            iterations=it,
+            params=params.to_dict(),
+            stage=stage,
+            status=Status.SINGULAR_JACOBIAN,
+        ) from None
+    if not np.all(np.isfinite(dz)):
+        raise ConvergenceError(
+            "non-finite Newton step",
+            residual=rnorm,
+            iterations=it,
+            params=params.to_dict(),
+            stage=stage,
+            status=Status.NON_FINITE_STEP,
+        )
+    return dz
+
+
+def _line_search(trial, z, dz, rnorm: float, settings: SolverSettings):
+    """Backtracking from the full step: t halved until the trial point is admissible and
+    |r(z + t dz)| <= (1 - sigma t)|r(z)| (or below the rounding floor). Returns (t, z_try,
+    r_try, state, |r_try|), or None once t < line_search_min."""
+    sigma, t_min = settings.line_search_decrease, settings.line_search_min
+    t = 1.0
+    while True:
+        z_try = z + t * dz
+        with np.errstate(all="ignore"):
+            r_try, state = trial(z_try)
+            ok = r_try is not None
+            if ok:
+                rn_try = np.abs(r_try).max()
+                ok = np.isfinite(rn_try) and (
+                    rn_try <= (1.0 - sigma * t) * rnorm or rn_try < settings.line_search_floor
+                )
+        if ok:
+            return t, z_try, r_try, state, rn_try
+        t *= 0.5
+        if t < t_min:
+            return None
+
+
+def _failure(system, rnorm: float, it: int, stage: str, t_min: float) -> ConvergenceError:
+    """The line search's failure, with the diagnostics at iteration ``it``."""
+    return ConvergenceError(
+        f"line search failed (step cut below {t_min:g})",
+        residual=rnorm,
+        iterations=it,
+        params=system.params.to_dict(),
+        stage=stage,
+        status=Status.LINE_SEARCH,
     )
 
 
