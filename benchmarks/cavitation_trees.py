@@ -2,7 +2,7 @@
 
     python benchmarks/cavitation_trees.py run --tree DIR --out FILE.jsonl
                                           [--n-random 50] [--seed 42] [--tol 1e-6]
-                                          [--timeout 300] [--no-table]
+                                          [--timeout 300] [--no-table] [--reverse]
     python benchmarks/cavitation_trees.py compare BEFORE.jsonl AFTER.jsonl
                                           [--ref-timeout 120]   (a measurement, not a test)
 
@@ -10,7 +10,8 @@
 ``random_box(n_random, seed)`` with model "cavitation" (p_cav = 0) using the softlube tree
 at DIR (a checkout, e.g. ``git worktree add ../before <commit>``), each point in its own
 subprocess with a wall-clock limit; one JSON line per point is appended to FILE as it
-finishes (an interrupted run resumes). ``compare`` pairs two such files point by point:
+finishes (an interrupted run resumes; ``--reverse`` takes the points from the end, so that a
+second process with its own FILE shares the work). ``compare`` pairs two such files point by point:
 which converged on each side, and, for every point that converged on the second side,
 the independent zone-shooting reference (tests/references/cavitation_zones.py, started at
 the answer's (c, h*), as ``cavitation_box_check.py`` does) and the answer's largest
@@ -70,7 +71,8 @@ def _run(a) -> None:
     if out.exists():
         done = {json.loads(s)["key"] for s in out.read_text().splitlines() if s.strip()}
     tree = str(Path(a.tree).resolve())
-    for group, p in _points(a.n_random, a.seed, not a.no_table):
+    points = _points(a.n_random, a.seed, not a.no_table)
+    for group, p in reversed(points) if a.reverse else points:
         key = _key(group, p)
         if key in done:
             continue
@@ -186,6 +188,7 @@ def main(argv=None):
     r.add_argument("--tol", type=float, default=1e-6)
     r.add_argument("--timeout", type=float, default=300.0)
     r.add_argument("--no-table", action="store_true")
+    r.add_argument("--reverse", action="store_true", help="the points in reverse order")
     c = sub.add_parser("compare")
     c.add_argument("before")
     c.add_argument("after")
