@@ -2,16 +2,21 @@
 
     python benchmarks/cavitation_trees.py run --tree DIR --out FILE.jsonl
                                           [--n-random 50] [--seed 42] [--tol 1e-6]
-                                          [--timeout 300] [--no-table] [--reverse]
+                                          [--cpu-limit 300] [--timeout 3600] [--no-table]
+                                          [--reverse] [--retry-timeouts] [--only-ok-in F]
     python benchmarks/cavitation_trees.py compare BEFORE.jsonl AFTER.jsonl
                                           [--ref-timeout 120]   (a measurement, not a test)
 
 ``run`` solves every point of ``reference_problems.SOLVE_TABLE`` and of
 ``random_box(n_random, seed)`` with model "cavitation" (p_cav = 0) using the softlube tree
 at DIR (a checkout, e.g. ``git worktree add ../before <commit>``), each point in its own
-subprocess with a wall-clock limit; one JSON line per point is appended to FILE as it
+subprocess with a limit on its CPU time (--cpu-limit, the measure that a loaded machine
+does not distort) and a wall-clock safety limit (--timeout); one JSON line per point is
+appended to FILE as it
 finishes (an interrupted run resumes; ``--reverse`` takes the points from the end, so that a
-second process with its own FILE shares the work). ``compare`` pairs two such files point by point:
+second process with its own FILE shares the work; ``--retry-timeouts`` recomputes the points
+recorded as a timeout; ``--only-ok-in F`` solves only the points that converged in the run F,
+e.g. the reference tree's). ``compare`` pairs two such files point by point:
 which converged on each side, and, for every point that converged on the second side,
 the independent zone-shooting reference (tests/references/cavitation_zones.py, started at
 the answer's (c, h*), as ``cavitation_box_check.py`` does) and the answer's largest
@@ -69,9 +74,14 @@ def _run(a) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     done = set()
     if out.exists():
-        done = {json.loads(s)["key"] for s in out.read_text().splitlines() if s.strip()}
+        rows = [json.loads(s) for s in out.read_text().splitlines() if s.strip()]
+        last = {r["key"]: r for r in rows}
+        done = {k for k, r in last.items() if not (a.retry_timeouts and _timed_out(r))}
     tree = str(Path(a.tree).resolve())
     points = _points(a.n_random, a.seed, not a.no_table)
+    if a.only_ok_in:
+        ok = {k for k, r in _load(a.only_ok_in).items() if r["ok"]}
+        points = [(g, p) for g, p in points if _key(g, p) in ok]
     for group, p in reversed(points) if a.reverse else points:
         key = _key(group, p)
         if key in done:
@@ -84,6 +94,7 @@ def _run(a) -> None:
                 capture_output=True,
                 text=True,
                 timeout=a.timeout,
+                preexec_fn=_cpu_limit(a.cpu_limit),
             )
             lines = r.stdout.strip().splitlines()
             res = (
@@ -91,6 +102,8 @@ def _run(a) -> None:
                 if lines
                 else {"ok": False, "error": "crash", "message": r.stderr.strip()[-200:]}
             )
+            if not lines and r.returncode == -24:  # SIGXCPU: the CPU limit
+                res = {"ok": False, "error": "timeout", "message": f"cpu > {a.cpu_limit:g} s"}
         except subprocess.TimeoutExpired:
             res = {"ok": False, "error": "timeout", "message": f"timeout after {a.timeout:g} s"}
         res.update(
@@ -107,6 +120,20 @@ def _run(a) -> None:
             file=sys.stderr,
             flush=True,
         )
+
+
+def _timed_out(row: dict) -> bool:
+    return not row["ok"] and row.get("error") == "timeout"
+
+
+def _cpu_limit(seconds: float):
+    """A preexec_fn that limits the child's CPU time (SIGXCPU past it)."""
+    import resource
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_CPU, (int(seconds), int(seconds) + 5))
+
+    return limit
 
 
 def _children_cpu() -> float:
@@ -186,9 +213,12 @@ def main(argv=None):
     r.add_argument("--n-random", type=int, default=50)
     r.add_argument("--seed", type=int, default=42)
     r.add_argument("--tol", type=float, default=1e-6)
-    r.add_argument("--timeout", type=float, default=300.0)
+    r.add_argument("--cpu-limit", type=float, default=300.0)
+    r.add_argument("--timeout", type=float, default=3600.0)
     r.add_argument("--no-table", action="store_true")
     r.add_argument("--reverse", action="store_true", help="the points in reverse order")
+    r.add_argument("--retry-timeouts", action="store_true")
+    r.add_argument("--only-ok-in", default=None, metavar="F")
     c = sub.add_parser("compare")
     c.add_argument("before")
     c.add_argument("after")
