@@ -31,9 +31,6 @@ LONG_FUNCTIONS = {
     ("numerics/discretisation/cavitation_rows.py", "residual_and_jacobian"): (
         "cavitation rows: the strategy helper splits it (issue 21 item 2)"
     ),
-    ("numerics/solvers/arclength.py", "arclength_continuation"): (
-        "solvers: the strategy helper splits it with the shared strategy"
-    ),
     ("numerics/solvers/cavitation_arclength.py", "arclength_beta"): (
         "the cavitation arclength: replaced by the shared arclength (strategy helper)"
     ),

@@ -95,39 +95,12 @@ def arclength_continuation(
             ctx.last_residual = exc.residual
             dsig *= 0.5
             if dsig < st.arc_min_step:
-                why = _SINGULAR if abs(ts) < st.singular_tangent else ""
-                if why:
-                    raise NonUniqueSolutionError(
-                        f"arclength continuation in {name} failed: no step converges (tangent "
-                        f"{name}-component {abs(ts):.1e}{why}); no isolated steady state",
-                        evidence=non_unique_evidence(system, z),
-                        residual=ctx.last_residual,
-                        iterations=ctx.iterations,
-                        params=params.to_dict(),
-                        stage=stage,
-                    ) from None
-                raise ConvergenceError(
-                    f"arclength continuation in {name} failed: no step "
-                    f"converges (tangent {name}-component {abs(ts):.1e}{why})",
-                    residual=ctx.last_residual,
-                    iterations=ctx.iterations,
-                    params=params.to_dict(),
-                    stage=stage,
-                    status=Status.ARCLENGTH_LOST,
-                ) from None
+                raise _lost(system, z, ts, param, ctx, stage) from None
             continue
         if (s1 - s_end) * (s - s_end) <= 0.0:  # crossed the target: land on it
-            theta = (s_end - s) / (s1 - s)
-            send = system.at(param.at(params, s_end))
-            for guess in (z + theta * (z1 - z), z1 if theta > 0.5 else z, z if theta > 0.5 else z1):
-                if not send.admissible(guess):
-                    continue
-                try:
-                    sys_end, zz = solve_on(send, guess, ctx, stage)
-                    ctx.record(param, s_end, "arclength", 0)
-                    return remesh(sys_end, zz, ctx, stage)
-                except ConvergenceError:
-                    pass
+            landed = _land(system, z, s, z1, s1, s_end, param, ctx, stage)
+            if landed is not None:
+                return landed
             dsig *= 0.5  # could not land from this step: take a shorter one
             if dsig < st.arc_min_step:
                 raise ConvergenceError(
@@ -140,16 +113,7 @@ def arclength_continuation(
                 )
             continue
         if (s_origin - s1) * direction > st.arc_runaway * max(abs(s_origin - s_end), 1.0):
-            raise ConvergenceError(
-                f"arclength continuation in {name} ran away from the target (reached "
-                f"{name} = {param.value(s1):.4g}, beyond the leg's start "
-                f"{name} = {param.value(s_origin):.4g})",
-                residual=ctx.last_residual,
-                iterations=ctx.iterations,
-                params=params.to_dict(),
-                stage=stage,
-                status=Status.ARCLENGTH_RUNAWAY,
-            )
+            raise _runaway(s1, s_origin, params, param, ctx, stage)
         p1 = param.at(params, s1)
         if ts * direction < 0 or (s1 - s) * direction < 0:
             ctx.folds.append((name, param.value(s)))
@@ -158,35 +122,84 @@ def arclength_continuation(
         x_prev = system.mesh.x
         sys1 = system.at(p1)
         if accepted % st.arc_remesh_every == 0:
-            try:
-                sys1, z1, s1 = _remesh_on_branch(sys1, z1, s1, tz, ts, param, ctx, stage)
-                p1 = sys1.params
-            except ConvergenceError as exc:
-                if exc.status is Status.NODE_LIMIT:
-                    raise
-                # else keep the old mesh
-        old_tz, old_ts, old_x = tz, ts, x_prev
+            sys1, z1, s1 = _remeshed(sys1, z1, s1, tz, ts, param, ctx, stage)
+            p1 = sys1.params
         w = _weights(z1, st.arc_p_nodes)
-
-        def orient(a, b, old=(old_tz, old_ts, old_x), w=w, x_new=sys1.mesh.x):
-            # <t_new, t_old>_w with the old tangent's p part carried to the new nodes
-            tz_old, ts_old, x_old = old
-            tp_old = np.interp(x_new, x_old, tz_old[0:-1:2])
-            dot = float(np.dot(w[0:-1:2] * a[0:-1:2], tp_old))
-            return dot + w[-1] * a[-1] * tz_old[-1] + w[1] * a[1] * tz_old[1] + b * ts_old
+        orient = _orientation(tz, ts, x_prev, w, sys1.mesh.x)
 
         system, z, s, params = sys1, z1, s1, p1
         ctx.record(param, s, "arclength", n_corr)
         log.debug("%s: step %.3g accepted, %d corrector iterations", stage, dsig, n_corr)
         tz, ts = _unit_tangent(system, z, param, w, orient)
-        if n_corr <= st.arc_grow_iters:
-            dsig = min(dsig * 1.6, st.arc_max_step)
-        elif n_corr > 2 * st.arc_grow_iters:
-            dsig *= 0.7
+        dsig = _next_step(dsig, n_corr, st)
         if escape is not None and (s - s_start) * direction > escape and ts * direction > 0.5:
             return system, z
+    raise _out_of_steps(s_end, params, param, ctx, stage)
+
+
+def _lost(system, z, ts, param, ctx, stage) -> ConvergenceError:
+    """No step converges: a continuum of states where the tangent's parameter component
+    is numerically singular (NonUniqueSolutionError with the evidence), else the branch is
+    lost (Status.ARCLENGTH_LOST)."""
+    st, name, params = ctx.settings, param.name, system.params
+    why = _SINGULAR if abs(ts) < st.singular_tangent else ""
+    if why:
+        return NonUniqueSolutionError(
+            f"arclength continuation in {name} failed: no step converges (tangent "
+            f"{name}-component {abs(ts):.1e}{why}); no isolated steady state",
+            evidence=non_unique_evidence(system, z),
+            residual=ctx.last_residual,
+            iterations=ctx.iterations,
+            params=params.to_dict(),
+            stage=stage,
+        )
+    return ConvergenceError(
+        f"arclength continuation in {name} failed: no step "
+        f"converges (tangent {name}-component {abs(ts):.1e}{why})",
+        residual=ctx.last_residual,
+        iterations=ctx.iterations,
+        params=params.to_dict(),
+        stage=stage,
+        status=Status.ARCLENGTH_LOST,
+    )
+
+
+def _land(system, z, s, z1, s1, s_end, param, ctx, stage):
+    """The step from (z, s) to (z1, s1) crossed s_end: solve at s_end from the secant's
+    point there, then from the nearer and the farther end; (system, z) remeshed at s_end,
+    or None when no guess converges."""
+    theta = (s_end - s) / (s1 - s)
+    send = system.at(param.at(system.params, s_end))
+    for guess in (z + theta * (z1 - z), z1 if theta > 0.5 else z, z if theta > 0.5 else z1):
+        if not send.admissible(guess):
+            continue
+        try:
+            sys_end, zz = solve_on(send, guess, ctx, stage)
+            ctx.record(param, s_end, "arclength", 0)
+            return remesh(sys_end, zz, ctx, stage)
+        except ConvergenceError:
+            pass
+    return None
+
+
+def _runaway(s1, s_origin, params, param, ctx, stage) -> ConvergenceError:
+    name = param.name
+    return ConvergenceError(
+        f"arclength continuation in {name} ran away from the target (reached "
+        f"{name} = {param.value(s1):.4g}, beyond the leg's start "
+        f"{name} = {param.value(s_origin):.4g})",
+        residual=ctx.last_residual,
+        iterations=ctx.iterations,
+        params=params.to_dict(),
+        stage=stage,
+        status=Status.ARCLENGTH_RUNAWAY,
+    )
+
+
+def _out_of_steps(s_end, params, param, ctx, stage) -> ConvergenceError:
+    name, st = param.name, ctx.settings
     folds = ", ".join(f"{v:.6g}" for _, v in ctx.folds[-3:]) or "none"
-    raise ConvergenceError(
+    return ConvergenceError(
         f"arclength continuation did not reach {name} = {param.value(s_end):.6g} within "
         f"{st.arc_max_steps} steps (last turning points passed near {name} = {folds})",
         residual=ctx.last_residual,
@@ -195,6 +208,38 @@ def arclength_continuation(
         stage=stage,
         status=Status.ARCLENGTH_STEPS,
     )
+
+
+def _remeshed(system, z, s, tz, ts, param, ctx, stage):
+    """The branch point remeshed (:func:`_remesh_on_branch`), or as it is where that fails
+    for another reason than the node limit."""
+    try:
+        return _remesh_on_branch(system, z, s, tz, ts, param, ctx, stage)
+    except ConvergenceError as exc:
+        if exc.status is Status.NODE_LIMIT:
+            raise
+        return system, z, s  # keep the old mesh
+
+
+def _orientation(old_tz, old_ts, old_x, w, x_new):
+    """orient(a, b) = <t_new, t_old>_w with the old tangent's p part carried to the new
+    nodes (the sign that keeps the branch's direction)."""
+
+    def orient(a, b):
+        tp_old = np.interp(x_new, old_x, old_tz[0:-1:2])
+        dot = float(np.dot(w[0:-1:2] * a[0:-1:2], tp_old))
+        return dot + w[-1] * a[-1] * old_tz[-1] + w[1] * a[1] * old_tz[1] + b * old_ts
+
+    return orient
+
+
+def _next_step(dsig: float, n_corr: int, st) -> float:
+    """Grow the step after a quick corrector (<= arc_grow_iters), shrink it after a slow one."""
+    if n_corr <= st.arc_grow_iters:
+        return min(dsig * 1.6, st.arc_max_step)
+    if n_corr > 2 * st.arc_grow_iters:
+        return dsig * 0.7
+    return dsig
 
 
 def _remesh_on_branch(system, z, s, tz, ts, param, ctx, stage):
