@@ -16,7 +16,8 @@ appended to FILE as it
 finishes (an interrupted run resumes; ``--reverse`` takes the points from the end, so that a
 second process with its own FILE shares the work; ``--retry-timeouts`` recomputes the points
 recorded as a timeout; ``--only-ok-in F`` solves only the points that converged in the run F,
-e.g. the reference tree's). ``compare`` pairs two such files point by point:
+e.g. the reference tree's, cheapest first by its CPU time; ``--shard K N`` only every N-th
+point from the K-th, so that N processes share the run). ``compare`` pairs two such files point by point:
 which converged on each side, and, for every point that converged on the second side,
 the independent zone-shooting reference (tests/references/cavitation_zones.py, started at
 the answer's (c, h*), as ``cavitation_box_check.py`` does) and the answer's largest
@@ -80,8 +81,12 @@ def _run(a) -> None:
     tree = str(Path(a.tree).resolve())
     points = _points(a.n_random, a.seed, not a.no_table)
     if a.only_ok_in:
-        ok = {k for k, r in _load(a.only_ok_in).items() if r["ok"]}
-        points = [(g, p) for g, p in points if _key(g, p) in ok]
+        ref = {k: r for k, r in _load(a.only_ok_in).items() if r["ok"]}
+        points = [(g, p) for g, p in points if _key(g, p) in ref]
+        # the cheapest first (the reference run's CPU time): most points per hour
+        points.sort(key=lambda gp: ref[_key(*gp)]["cpu"])
+    k_shard, n_shard = a.shard
+    points = [gp for i, gp in enumerate(points) if i % n_shard == k_shard]
     for group, p in reversed(points) if a.reverse else points:
         key = _key(group, p)
         if key in done:
@@ -219,6 +224,7 @@ def main(argv=None):
     r.add_argument("--reverse", action="store_true", help="the points in reverse order")
     r.add_argument("--retry-timeouts", action="store_true")
     r.add_argument("--only-ok-in", default=None, metavar="F")
+    r.add_argument("--shard", type=int, nargs=2, default=(0, 1), metavar=("K", "N"))
     c = sub.add_parser("compare")
     c.add_argument("before")
     c.add_argument("after")
