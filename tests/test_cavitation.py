@@ -275,6 +275,8 @@ def test_the_iteration_budget_ends_a_solve_with_diagnostics():
         )
     assert exc.value.stage == "cavitation rigid start" and exc.value.iterations > 3
     assert exc.value.status is n.Status.ITERATION_BUDGET
+    # every attempt of the shared strategy ran: the coarse-path retry too
+    assert "(and the path on meshes for tol 0.001)" in str(exc.value)
 
 
 @pytest.mark.slow
@@ -742,3 +744,23 @@ def test_cavitation_profiles_carry_theta_and_p_cav(tmp_path, capsys):
 
     meta = json.loads((tmp_path / "prof.csv.json").read_text())
     assert meta["p_cav"] == 0.0 and "theta" in meta["columns"]
+
+
+def test_the_truncation_estimate_widens_a_too_short_domain():
+    # the strategy's far-field truncation estimate, which the cavitation model gained with
+    # the shared strategy: on |x| <= 3 sqrt(|c|) (x_hat = 3) the answer is 2.7e-4 off with a
+    # mesh estimate of 2.4e-7 alone (the solver before the shared strategy returned that);
+    # now the re-solves on 1.5 X and 2 X see the domain's error and the domain is widened
+    # until the sum is below tol/2 (measured: 1.4e-9 off, |x| <= 12). Reference: the default
+    # domain (x_hat = 30) at tol 1e-8, whose estimate includes its own truncation part.
+    P = n.Params(5.0, 0.1, 0.0)
+    ref = n.solve(P, tol=1e-8, model="cavitation")
+    assert ref.error_estimate <= 0.5e-8
+    s = n.solve(P, tol=1e-6, model="cavitation", settings=n.SolverSettings(x_hat=3.0))
+    err = max(
+        abs(s.c - ref.c) / max(abs(ref.c), ref.h_star),
+        abs(s.h_star - ref.h_star) / ref.h_star,
+        abs(s.mu - ref.mu) / ref.mu,
+    )
+    assert err < 1e-6 and s.error_estimate <= 0.5e-6
+    assert s.x[-1] > 2.0 * 3.0 * np.sqrt(abs(s.c))  # widened
