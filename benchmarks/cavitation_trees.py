@@ -4,8 +4,9 @@
                                           [--n-random 50] [--seed 42] [--tol 1e-6]
                                           [--cpu-limit 300] [--timeout 3600] [--no-table]
                                           [--reverse] [--retry-timeouts] [--only-ok-in F]
-    python benchmarks/cavitation_trees.py compare BEFORE.jsonl AFTER.jsonl
-                                          [--ref-timeout 120]   (a measurement, not a test)
+    python benchmarks/cavitation_trees.py compare BEFORE.jsonl AFTER.jsonl[,AFTER2.jsonl]
+                                          [--ref-timeout 120] [--checks CHECKS.jsonl]
+                                          (a measurement, not a test)
 
 ``run`` solves every point of ``reference_problems.SOLVE_TABLE`` and of
 ``random_box(n_random, seed)`` with model "cavitation" (p_cav = 0) using the softlube tree
@@ -165,7 +166,11 @@ def _compare(a) -> None:
     spec.loader.exec_module(box_check)
     check = box_check.check
 
-    before, after = _load(a.before), _load(a.after)
+    before = _load(a.before)
+    after = {}
+    for f in a.after.split(","):
+        after.update(_load(f))
+    cache = _load(a.checks) if a.checks and Path(a.checks).exists() else {}
     keys = [k for k in before if k in after]
     lost = [k for k in keys if before[k]["ok"] and not after[k]["ok"]]
     gained = [k for k in keys if after[k]["ok"] and not before[k]["ok"]]
@@ -189,7 +194,12 @@ def _compare(a) -> None:
             **{q: r[q] for q in ("c", "h_star", "mu", "error_estimate", "nodes")},
             "cavitated_zones": r["cavitated_zones"],
         }
-        row = check(res, a.ref_timeout)
+        row = cache.get(k)
+        if row is None:
+            row = {"key": k, **check(res, a.ref_timeout)}
+            if a.checks:
+                with open(a.checks, "a") as fh:
+                    fh.write(json.dumps(row) + "\n")
         d = row.get("diff", float("nan"))
         if row["status"] == "ok":
             worst = max(worst, d)
@@ -229,6 +239,7 @@ def main(argv=None):
     c.add_argument("before")
     c.add_argument("after")
     c.add_argument("--ref-timeout", type=float, default=120.0)
+    c.add_argument("--checks", default=None, help="JSONL cache of the zone checks (resumes)")
     a = ap.parse_args(argv)
     (_run if a.cmd == "run" else _compare)(a)
 
