@@ -23,8 +23,9 @@ cli
 The names a user needs first are re-exported here: :class:`Params`, :func:`solve`,
 :class:`Solution`, :class:`ConvergenceError` (and its :class:`NonUniqueSolutionError`),
 :func:`dry_contact`, :class:`DryContact`, :func:`sweep` (resumable parameter sweeps,
-:mod:`softlube.numerics.sweeps.sweep`) and the module :mod:`physical` (SI units <-> lam, alpha,
-beta; :mod:`softlube.numerics.physical`).
+:mod:`softlube.numerics.sweeps.sweep`), :func:`fit` (contact parameters from a measured
+Stribeck curve, :mod:`softlube.numerics.fit`) and the module :mod:`physical` (SI units <->
+lam, alpha, beta; :mod:`softlube.numerics.physical`).
 
 Every name is imported on first use (PEP 562), so ``import softlube`` and the command line's
 ``--version`` and ``--help`` load neither numpy nor the solvers.
@@ -43,6 +44,7 @@ _EXPORTS = {
     "dry_contact": ("numerics", "dry_contact"),
     "solve": ("numerics", "solve"),
     "sweep": ("numerics.sweeps.sweep", "sweep"),
+    "fit": ("numerics.fit", "fit"),
     "physical": ("physical", None),
     "asymptotics": ("asymptotics", None),
     "cli": ("cli", None),

@@ -10,6 +10,11 @@ sweep, figures, bench, verify
     ``softlube sweep``, ``softlube figures``, ``softlube bench``, ``softlube verify``.
 output
     aligned tables, one-line JSON, profile files.
+refusals, paths
+    options that would be ignored, and outputs that cannot be written, refused (exit 2)
+    before any work.
+process
+    SIGTERM as an exception (exit 143), a stdout that cannot be written.
 """
 
 from .app import main

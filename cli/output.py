@@ -34,7 +34,7 @@ MEANINGS = {
     "method": "numerical method",
     "c": "penetration depth, in ell^2/(2R)",
     "h_star": "film height where p' = 0, in ell^2/(2R)",
-    "mu": "friction coefficient rescaled, mu 2R/ell (the coefficient itself is (ell/2R) x this)",
+    "mu": "friction coefficient, rescaled: mu 2R/ell (F/L itself is ell/2R times this)",
     "load": "int p dx, in 3L/4 (the fixed load is 4/3)",
     "drag": "drag, 4/3 mu 2R/ell (wall form, under the error estimate)",
     "drag_shear": "shear part of the drag on the cylinder (not under the error estimate)",
@@ -153,15 +153,13 @@ def figure_target(path, fmt: str | None, dpi, flag: str = "--plot") -> FigureTar
 def save_figure(fig, path, *, fmt: str, dpi: float) -> Path:
     """Save a matplotlib Figure to ``path`` in ``fmt`` at ``dpi`` (atomically: temp + rename);
     ValueError naming the path when it cannot be written."""
-    import os
+    from ..numerics.files import open_atomic
 
     path = Path(path)
     dpi = check_dpi(dpi)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
-        fig.savefig(tmp, format=fmt, dpi=dpi)
-        os.replace(tmp, path)
+        with open_atomic(path, "wb") as fh:
+            fig.savefig(fh, format=fmt, dpi=dpi)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise ValueError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
     return path

@@ -15,7 +15,7 @@ from .names import METHODS, MODELS
 from .output import add_figure_arguments, format_table, json_line, plot_target
 from .profile import PROFILE_FORMATS, check_profile_path, write_profile
 
-__all__ = ["DEFAULTS", "add_arguments", "run"]
+__all__ = ["DEFAULTS", "add_arguments", "fill_defaults", "run", "sensitivity_table"]
 
 log = logging.getLogger(__name__)
 
@@ -41,39 +41,42 @@ def add_arguments(ap) -> None:
     ap.add_argument(
         "--lam",
         type=float,
-        default=DEFAULTS["lam"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="L",
-        help="speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0",
+        help=f"speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0 (default: {DEFAULTS['lam']:g})",
     )
     ap.add_argument(
         "--alpha",
         type=float,
-        default=DEFAULTS["alpha"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="A",
-        help="pattern half-wavelength a/ell; any finite alpha > 0",
+        help="pattern half-wavelength a/ell; any finite alpha > 0 "
+        f"(default: {DEFAULTS['alpha']:g})",
     )
     ap.add_argument(
         "--beta",
         type=float,
-        default=DEFAULTS["beta"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="B",
         help="pattern amplitude 2Rb/ell^2; any finite real (beta < 0 is the "
-        "pattern shifted by half a period)",
+        f"pattern shifted by half a period) (default: {DEFAULTS['beta']:g})",
     )
     ap.add_argument(
         "--phase",
         type=float,
-        default=DEFAULTS["phase"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="F",
-        help="pattern phase, (beta/2) cos(pi x/alpha + phase); any finite real",
+        help="pattern phase, (beta/2) cos(pi x/alpha + phase); any finite real, reduced "
+        f"modulo 2 pi to [-pi, pi] (default: {DEFAULTS['phase']:g})",
     )
     ap.add_argument(
         "--method",
-        default=DEFAULTS["method"],
+        default=None,
         choices=METHODS,
         help="newton: adaptive Hermite-Simpson + Newton with continuation; "
         "bvp: scipy solve_bvp, an independent cross-check; shooting: the "
-        "paper's RK45 shooting, a (slow) baseline",
+        "paper's RK45 shooting, a (slow) baseline (default: newton; reduced models "
+        "take none)",
     )
     ap.add_argument(
         "--model",
@@ -98,9 +101,10 @@ def add_arguments(ap) -> None:
     ap.add_argument(
         "--tol",
         type=float,
-        default=DEFAULTS["tol"],
+        default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="T",
-        help="target relative accuracy of c, h*, mu; in [1e-12, 1e-2]",
+        help="target relative accuracy of c, h*, mu; in [1e-12, 1e-2] "
+        f"(default: {DEFAULTS['tol']:g})",
     )
     add_output_arguments(ap)
 
@@ -113,6 +117,14 @@ def add_output_arguments(ap) -> None:
         help="print ONE JSON object (lam, alpha, beta, phase, model, method, c, "
         "h_star, mu, load, error_estimate, nodes, iterations, wall_s, ...) "
         "instead of a table",
+    )
+    ap.add_argument(
+        "--sensitivities",
+        action="store_true",
+        help="also the exact derivatives dQ/dtheta of Q = c, h_star, mu, drag, lift in "
+        "theta = lam, alpha, beta, phase, with their error estimates (JSON fields "
+        '"sensitivities" and "sensitivity_errors"); --model full or cavitation, --method '
+        "newton",
     )
     ap.add_argument(
         "--profile",
@@ -154,11 +166,24 @@ TABLE_KEYS = (
 )
 
 
+def fill_defaults(a, names=("lam", "alpha", "beta", "phase", "tol", "method")) -> None:
+    """Set each option of ``names`` that was not given (None) to its DEFAULTS value."""
+    for name in names:
+        if getattr(a, name, None) is None:
+            setattr(a, name, DEFAULTS[name])
+
+
 def run(a) -> int:
     from .. import __version__
     from .. import numerics as n
 
+    fill_defaults(a)
     profile = check_profile_path(a.profile) if a.profile is not None else None
+    if a.sensitivities and (a.model not in ("full", "cavitation") or a.method != "newton"):
+        raise ValueError(
+            "--sensitivities needs --model full or cavitation with --method newton, got "
+            f"--model {a.model} --method {a.method}"
+        )
     plot = plot_target(a)
     params = n.Params(a.lam, a.alpha, a.beta, a.phase)
     log.info(
@@ -190,10 +215,31 @@ def run(a) -> int:
         write_solution_plot(sol, plot)
         log.info("plot written to %s", plot.path)
     d = sol.to_dict()
+    sens = sol.sensitivities().to_dict() if a.sensitivities else {}
+    d.update(sens)
     if a.json:
         print(json_line(d))
     else:
         print(format_table([(k, d[k]) for k in TABLE_KEYS]))
+        if sens:
+            print(sensitivity_table(sens))
         for note in sol.notes:
             print(f"note  {note}")
     return 0
+
+
+def sensitivity_table(sens: dict) -> str:
+    """dQ/dtheta as a table: one row per Q, one column per theta, each "value +- error"."""
+    values, errors = sens["sensitivities"], sens["sensitivity_errors"]
+    thetas = list(next(iter(values.values())))
+    w = 25
+    head = "d/d".ljust(8) + "".join(f"{t:>{w}}" for t in thetas)
+    rows = [head]
+    for q, row in values.items():
+        cells = []
+        for t in thetas:
+            e = errors[q][t]
+            cell = f"{row[t]:.6g}" + ("" if e is None else f" +- {e:.1e}")
+            cells.append(f"{cell:>{w}}")
+        rows.append(q.ljust(8) + "".join(cells))
+    return "\n".join(rows)

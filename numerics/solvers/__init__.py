@@ -20,4 +20,6 @@ cavitation_context, cavitation_legs, cavitation_truncation
     log lam and p_cav; its truncation estimate.
 cavitation_arclength, semismooth
     its pseudo-arclength in beta; its semismooth Newton (the corner rule).
+sensitivities
+    exact dQ/dtheta of a converged solution (implicit-function theorem) with error estimates.
 """
