@@ -31,15 +31,11 @@ LONG_FUNCTIONS = {
     ("numerics/discretisation/cavitation_rows.py", "residual_and_jacobian"): (
         "cavitation rows: the strategy helper splits it (issue 21 item 2)"
     ),
-    ("numerics/solvers/cavitation_arclength.py", "arclength_beta"): (
-        "the cavitation arclength: replaced by the shared arclength (strategy helper)"
-    ),
-    ("numerics/sweeps/sweep.py", "sweep"): "sweeps: the tests helper splits it",
 }
 
 #: module path relative to the package root -> why it is still long
 LONG_MODULES = {
-    "numerics/sweeps/sweep.py": "sweeps: the tests helper splits it",
+    "cli/app.py": "409 lines after the merges (the parser's negative-number rule among them): split next",
     "verification/checks/exponents.py": "verification checks: the tests helper splits it",
     "verification/checks/friction.py": "verification checks: the tests helper splits it",
 }

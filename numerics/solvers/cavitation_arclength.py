@@ -210,6 +210,43 @@ def resolve_at_c(
     )
 
 
+def _after_failure(exc, ds, pt, t, params, count, stage) -> float:
+    """A failed corrector: its iterations counted, the step halved; ConvergenceError
+    (Status.ARCLENGTH_LOST, with the tangent's beta component) below a step of 1e-7."""
+    if count is not None and exc.iterations:
+        count(exc.iterations)
+    ds *= 0.5
+    log.info("%s: step %.3g failed at beta %.8g (%s)", stage, 2 * ds, pt.beta, exc.message)
+    if ds < 1e-7:
+        raise ConvergenceError(
+            f"{stage}: no step converges at beta = {pt.beta:.8g} (tangent beta "
+            f"component {t[-1]:.3g})",
+            residual=exc.residual,
+            iterations=exc.iterations,
+            params=_at(params, pt.beta).to_dict(),
+            stage=stage,
+            status=Status.ARCLENGTH_LOST,
+        ) from None
+    return ds
+
+
+def _remeshed(pt, t, params, p_cav, weights_of, remesh, count, stage):
+    """The branch point on remeshed nodes with the tangent there, oriented as t (its c
+    component): (point, tangent), or None when the remesh fails (the old nodes are kept)."""
+    try:
+        moved, it_r = remesh(pt)
+        if count is not None:
+            count(it_r)
+        t_r = tangent(moved, params, p_cav, weights_of(moved.z))
+        if t_r[-2] * t[-2] < 0.0:
+            t_r = -t_r
+        log.info("%s: remeshed at beta %.8g, %d nodes", stage, moved.beta, moved.x.size)
+        return moved, t_r
+    except (ConvergenceError, np.linalg.LinAlgError) as exc:
+        log.info("%s: remesh at beta %.8g failed (%s)", stage, pt.beta, exc)
+        return None
+
+
 def arclength_beta(
     pt: ArcPoint,
     params: Params,
@@ -246,43 +283,18 @@ def arclength_beta(
             if count is not None:
                 count(it)
         except ConvergenceError as exc:
-            if count is not None and exc.iterations:
-                count(exc.iterations)
-            ds *= 0.5
-            log.info("%s: step %.3g failed at beta %.8g (%s)", stage, 2 * ds, pt.beta, exc.message)
-            if ds < 1e-7:
-                raise ConvergenceError(
-                    f"{stage}: no step converges at beta = {pt.beta:.8g} (tangent beta "
-                    f"component {t[-1]:.3g})",
-                    residual=exc.residual,
-                    iterations=exc.iterations,
-                    params=_at(params, pt.beta).to_dict(),
-                    stage=stage,
-                    status=Status.ARCLENGTH_LOST,
-                ) from None
+            ds = _after_failure(exc, ds, pt, t, params, count, stage)
             continue
         # secant tangent, W-normalised
         dZ = np.concatenate([new.z - pt.z, [new.beta - pt.beta]])
-        W = _weights(new.z)
-        t_new = dZ / math.sqrt(float(W @ (dZ * dZ)))
-        prev, pt = pt, new
-        t = t_new
+        prev, pt, t = pt, new, dZ / math.sqrt(float(_weights(new.z) @ (dZ * dZ)))
         accepted += 1
         if on_point is not None:
             on_point(pt)
         if remesh is not None and accepted % remesh_every == 0:
-            try:
-                moved, it_r = remesh(pt)
-                if count is not None:
-                    count(it_r)
-                # the tangent on the new nodes, oriented as the secant (its c component)
-                t_r = tangent(moved, params, p_cav, weights_of(moved.z))
-                if t_r[-2] * t[-2] < 0.0:
-                    t_r = -t_r
-                prev, pt, t = None, moved, t_r
-                log.info("%s: remeshed at beta %.8g, %d nodes", stage, pt.beta, pt.x.size)
-            except (ConvergenceError, np.linalg.LinAlgError) as exc:
-                log.info("%s: remesh at beta %.8g failed (%s)", stage, pt.beta, exc)
+            moved = _remeshed(pt, t, params, p_cav, weights_of, remesh, count, stage)
+            if moved is not None:
+                prev, (pt, t) = None, moved
         log.info(
             "%s: beta %.8g, c %.8g, t_b %.3g, ds %.3g, %d iterations",
             stage,
