@@ -2,15 +2,23 @@
 
     python benchmarks/cavitation_trees.py run --tree DIR --out FILE.jsonl
                                           [--n-random 50] [--seed 42] [--tol 1e-6]
-                                          [--timeout 300] [--no-table]
-    python benchmarks/cavitation_trees.py compare BEFORE.jsonl AFTER.jsonl
-                                          [--ref-timeout 120]   (a measurement, not a test)
+                                          [--cpu-limit 300] [--timeout 3600] [--no-table]
+                                          [--reverse] [--retry-timeouts] [--only-ok-in F]
+    python benchmarks/cavitation_trees.py compare BEFORE.jsonl AFTER.jsonl[,AFTER2.jsonl]
+                                          [--ref-timeout 120] [--checks CHECKS.jsonl]
+                                          (a measurement, not a test)
 
 ``run`` solves every point of ``reference_problems.SOLVE_TABLE`` and of
 ``random_box(n_random, seed)`` with model "cavitation" (p_cav = 0) using the softlube tree
 at DIR (a checkout, e.g. ``git worktree add ../before <commit>``), each point in its own
-subprocess with a wall-clock limit; one JSON line per point is appended to FILE as it
-finishes (an interrupted run resumes). ``compare`` pairs two such files point by point:
+subprocess with a limit on its CPU time (--cpu-limit, the measure that a loaded machine
+does not distort) and a wall-clock safety limit (--timeout); one JSON line per point is
+appended to FILE as it
+finishes (an interrupted run resumes; ``--reverse`` takes the points from the end, so that a
+second process with its own FILE shares the work; ``--retry-timeouts`` recomputes the points
+recorded as a timeout; ``--only-ok-in F`` solves only the points that converged in the run F,
+e.g. the reference tree's, cheapest first by its CPU time; ``--shard K N`` only every N-th
+point from the K-th, so that N processes share the run). ``compare`` pairs two such files point by point:
 which converged on each side, and, for every point that converged on the second side,
 the independent zone-shooting reference (tests/references/cavitation_zones.py, started at
 the answer's (c, h*), as ``cavitation_box_check.py`` does) and the answer's largest
@@ -68,9 +76,19 @@ def _run(a) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     done = set()
     if out.exists():
-        done = {json.loads(s)["key"] for s in out.read_text().splitlines() if s.strip()}
+        rows = [json.loads(s) for s in out.read_text().splitlines() if s.strip()]
+        last = {r["key"]: r for r in rows}
+        done = {k for k, r in last.items() if not (a.retry_timeouts and _timed_out(r))}
     tree = str(Path(a.tree).resolve())
-    for group, p in _points(a.n_random, a.seed, not a.no_table):
+    points = _points(a.n_random, a.seed, not a.no_table)
+    if a.only_ok_in:
+        ref = {k: r for k, r in _load(a.only_ok_in).items() if r["ok"]}
+        points = [(g, p) for g, p in points if _key(g, p) in ref]
+        # the cheapest first (the reference run's CPU time): most points per hour
+        points.sort(key=lambda gp: ref[_key(*gp)]["cpu"])
+    k_shard, n_shard = a.shard
+    points = [gp for i, gp in enumerate(points) if i % n_shard == k_shard]
+    for group, p in reversed(points) if a.reverse else points:
         key = _key(group, p)
         if key in done:
             continue
@@ -82,6 +100,7 @@ def _run(a) -> None:
                 capture_output=True,
                 text=True,
                 timeout=a.timeout,
+                preexec_fn=_cpu_limit(a.cpu_limit),
             )
             lines = r.stdout.strip().splitlines()
             res = (
@@ -89,6 +108,8 @@ def _run(a) -> None:
                 if lines
                 else {"ok": False, "error": "crash", "message": r.stderr.strip()[-200:]}
             )
+            if not lines and r.returncode == -24:  # SIGXCPU: the CPU limit
+                res = {"ok": False, "error": "timeout", "message": f"cpu > {a.cpu_limit:g} s"}
         except subprocess.TimeoutExpired:
             res = {"ok": False, "error": "timeout", "message": f"timeout after {a.timeout:g} s"}
         res.update(
@@ -105,6 +126,20 @@ def _run(a) -> None:
             file=sys.stderr,
             flush=True,
         )
+
+
+def _timed_out(row: dict) -> bool:
+    return not row["ok"] and row.get("error") == "timeout"
+
+
+def _cpu_limit(seconds: float):
+    """A preexec_fn that limits the child's CPU time (SIGXCPU past it)."""
+    import resource
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_CPU, (int(seconds), int(seconds) + 5))
+
+    return limit
 
 
 def _children_cpu() -> float:
@@ -131,7 +166,11 @@ def _compare(a) -> None:
     spec.loader.exec_module(box_check)
     check = box_check.check
 
-    before, after = _load(a.before), _load(a.after)
+    before = _load(a.before)
+    after = {}
+    for f in a.after.split(","):
+        after.update(_load(f))
+    cache = _load(a.checks) if a.checks and Path(a.checks).exists() else {}
     keys = [k for k in before if k in after]
     lost = [k for k in keys if before[k]["ok"] and not after[k]["ok"]]
     gained = [k for k in keys if after[k]["ok"] and not before[k]["ok"]]
@@ -155,7 +194,12 @@ def _compare(a) -> None:
             **{q: r[q] for q in ("c", "h_star", "mu", "error_estimate", "nodes")},
             "cavitated_zones": r["cavitated_zones"],
         }
-        row = check(res, a.ref_timeout)
+        row = cache.get(k)
+        if row is None:
+            row = {"key": k, **check(res, a.ref_timeout)}
+            if a.checks:
+                with open(a.checks, "a") as fh:
+                    fh.write(json.dumps(row) + "\n")
         d = row.get("diff", float("nan"))
         if row["status"] == "ok":
             worst = max(worst, d)
@@ -184,12 +228,18 @@ def main(argv=None):
     r.add_argument("--n-random", type=int, default=50)
     r.add_argument("--seed", type=int, default=42)
     r.add_argument("--tol", type=float, default=1e-6)
-    r.add_argument("--timeout", type=float, default=300.0)
+    r.add_argument("--cpu-limit", type=float, default=300.0)
+    r.add_argument("--timeout", type=float, default=3600.0)
     r.add_argument("--no-table", action="store_true")
+    r.add_argument("--reverse", action="store_true", help="the points in reverse order")
+    r.add_argument("--retry-timeouts", action="store_true")
+    r.add_argument("--only-ok-in", default=None, metavar="F")
+    r.add_argument("--shard", type=int, nargs=2, default=(0, 1), metavar=("K", "N"))
     c = sub.add_parser("compare")
     c.add_argument("before")
     c.add_argument("after")
     c.add_argument("--ref-timeout", type=float, default=120.0)
+    c.add_argument("--checks", default=None, help="JSONL cache of the zone checks (resumes)")
     a = ap.parse_args(argv)
     (_run if a.cmd == "run" else _compare)(a)
 
