@@ -1,10 +1,10 @@
-"""Rerunnable benchmark: softlube's stability suite (the code is softlube.verification.bench.stability_map,
-run by `softlube bench --suite stability`).
+"""Rerunnable benchmark: `softlube bench --suite stability` with its files in benchmarks/results.
 
-    python benchmarks/stability_map.py [--quick] [--out benchmarks/results]
+    python benchmarks/stability_map.py [--quick] [--json] [--out DIR]
 
-Writes JSON/CSV (and PNG with matplotlib) to --out; prints the summary (see
-softlube.verification.bench.suite).
+The code is :mod:`softlube.verification.bench.stability_map` (run and written to disk by
+:mod:`softlube.verification.bench.suite`); this script only sets the suite and the default
+output directory (a later ``--out`` wins).
 """
 
 import sys
@@ -12,7 +12,4 @@ import sys
 from softlube.cli import main
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    if "--out" not in args:
-        args += ["--out", "benchmarks/results"]
-    sys.exit(main(["bench", "--suite", "stability", *args]))
+    sys.exit(main(["bench", "--suite", "stability", "--out", "benchmarks/results", *sys.argv[1:]]))

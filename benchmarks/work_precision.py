@@ -1,10 +1,10 @@
-"""Rerunnable benchmark: softlube's work-precision suite (the code is softlube.verification.bench.work_precision,
-run by `softlube bench --suite work-precision`).
+"""Rerunnable benchmark: `softlube bench --suite work-precision` with its files in benchmarks/results.
 
-    python benchmarks/work_precision.py [--quick] [--out benchmarks/results]
+    python benchmarks/work_precision.py [--quick] [--json] [--out DIR]
 
-Writes JSON/CSV (and PNG with matplotlib) to --out; prints the summary (see
-softlube.verification.bench.suite).
+The code is :mod:`softlube.verification.bench.work_precision` (run and written to disk by
+:mod:`softlube.verification.bench.suite`); this script only sets the suite and the default
+output directory (a later ``--out`` wins).
 """
 
 import sys
@@ -12,7 +12,6 @@ import sys
 from softlube.cli import main
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    if "--out" not in args:
-        args += ["--out", "benchmarks/results"]
-    sys.exit(main(["bench", "--suite", "work-precision", *args]))
+    sys.exit(
+        main(["bench", "--suite", "work-precision", "--out", "benchmarks/results", *sys.argv[1:]])
+    )
