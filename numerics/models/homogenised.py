@@ -33,13 +33,14 @@ local clearance and of the slow-variation scale of the gap::
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..params import Params
 from . import far_field
-from .full_sommerfeld import film
+from .full_sommerfeld import FULL_SOMMERFELD, film
 from .geometry import cylinder, cylinder_slope
-from .model import LOAD, Model
 
 __all__ = ["HOMOGENISED", "SAFETY", "averages", "flux", "model_error", "shear_drag", "wall_drag"]
 
@@ -98,19 +99,17 @@ def model_error(x, p, c: float, H: float, params: Params) -> float:
     return SAFETY * float(np.max((2.0 * np.abs(F1) / (kk * s)) ** 2 + (np.abs(bp) / (kk * s)) ** 2))
 
 
-HOMOGENISED = Model(
+#: the full model's record with the averaged laws, the smooth cylinder and the mean closure
+#: (the film law, the load and the drag tails are the full model's)
+HOMOGENISED = replace(
+    FULL_SOMMERFELD,
     name="homogenised",
-    load=LOAD,
     surface=cylinder,
     surface_slope=cylinder_slope,
-    film=film,
     flux=flux,
     wall_drag=wall_drag,
     shear_drag=shear_drag,
     pressure_tail=far_field.mean_pressure_tail,
     load_tail=far_field.mean_load_tail,
-    friction_tail=far_field.friction_tail,
-    shear_tail=far_field.shear_tail,
-    pressure_drag_tail=far_field.pressure_drag_tail,
     film_floor=film_floor,
 )
