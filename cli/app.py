@@ -7,6 +7,7 @@
     softlube dry --alpha A --beta B [--phase F] [--json]
     softlube constants [--ahat A] [--json]
     softlube bench [--quick] [--suite work-precision|scaling|stability|all] [--out DIR] [--json]
+    softlube fit DATA.csv --params CONTACT.json --fit NAME[,NAME] [--model M] [--json] [--plot FILE]
     softlube --version
 
 Exit codes: 0 success; 2 invalid input (one line naming the parameter, no traceback);
@@ -26,12 +27,14 @@ from __future__ import annotations
 import argparse
 import logging
 import os
+import re
 import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
 from . import bench as cli_bench
 from . import figures as cli_figures
+from . import fit as cli_fit
 from . import physical as cli_physical
 from . import solve as cli_solve
 from . import sweep as cli_sweep
@@ -81,6 +84,12 @@ class _Formatter(argparse.RawDescriptionHelpFormatter):
 
 
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        # a negative number in any float notation (-1e-2, -.5, -3) is a value, not an
+        # option: argparse's own pattern misses the exponent (--p-cav -1e-2 needed "=")
+        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+
     def error(self, message):  # one line, exit 2, no usage dump
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
@@ -210,6 +219,7 @@ COMMANDS: tuple[Command, ...] = (
     Command(
         "verify", verify_cli.HELP, verify_cli.DESCRIPTION, verify_cli.add_arguments, verify_cli.run
     ),
+    Command("fit", cli_fit.HELP, cli_fit.DESCRIPTION, cli_fit.add_arguments, cli_fit.run),
     Command(
         "bench",
         "benchmarks: work-precision, scaling, stability map",

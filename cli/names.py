@@ -6,7 +6,15 @@ checks that they stay equal (a new model, method, figure or benchmark suite adde
 library fails that test until it is listed here).
 """
 
-__all__ = ["BENCH_SUITES", "FIGURES", "FIGURE_FORMATS", "METHODS", "MODELS"]
+__all__ = [
+    "BENCH_SUITES",
+    "FIGURES",
+    "FIGURE_FORMATS",
+    "FIT_MODELS",
+    "FIT_NAMES",
+    "METHODS",
+    "MODELS",
+]
 
 #: ``softlube.solve(method=...)``: softlube.numerics.solve.METHODS
 METHODS = ("newton", "bvp", "shooting")
@@ -27,3 +35,17 @@ FIGURES = (
 BENCH_SUITES = ("work-precision", "scaling", "stability")
 #: every figure output's ``--format``
 FIGURE_FORMATS = ("png", "pdf", "svg")
+#: ``softlube fit --fit``: softlube.numerics.fit.CONTACT_NAMES
+FIT_NAMES = (
+    "radius",
+    "load",
+    "viscosity",
+    "thickness",
+    "shear_modulus",
+    "poisson",
+    "amplitude",
+    "wavelength",
+    "phase",
+)
+#: ``softlube fit --model``: softlube.numerics.fit.inputs.MODELS
+FIT_MODELS = ("full", "cavitation")
