@@ -32,7 +32,10 @@ physical
 reference_problems
     named parameter sets shared by tests, benchmarks and verification.
 plotting
-    plots of a solution and of a sweep (matplotlib on first use).
+    plots of a solution and of a sweep on given matplotlib Axes (matplotlib on first use).
+friction_extrema
+    the critical beta (peak of mu(beta)) and beta_0 (mu = mu0) by Newton on the exact
+    sensitivities, with error estimates.
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/
@@ -47,13 +50,8 @@ reduced/
     the rigid, homogenised and dry models solved, the exact dry contact, ``model="auto"``.
 sweeps/
     resumable parameter sweeps on any Executor.
-friction_extrema
-    the critical beta (peak of mu(beta)) and beta_0 (mu = mu0) by Newton on the exact
-    sensitivities, with error estimates.
 fit/
     contact parameters from a measured Stribeck curve (``softlube.fit``).
-plotting
-    plots of a solution and of a sweep on given matplotlib Axes.
 """
 
 from .errors import ConvergenceError, NonUniqueSolutionError, Status

@@ -1,7 +1,7 @@
 """Functions of one job, modules of one concept: no function in the package over
 MAX_FUNCTION_LINES lines, no module over MAX_MODULE_LINES lines; and every module of
-``softlube.numerics`` named in its package's layer table (the package docstring), so that a
-reader of the table sees the whole folder.
+``softlube.numerics`` named in its package's layer table (the package docstring) and in the
+tree of numerics/NOTES.md, so that a reader of either sees the whole folder.
 
 The package is what the wheel installs: the root ``__init__``/``__main__`` and the folders
 asymptotics, numerics, verification and cli. A function's length is its span in the source
@@ -139,3 +139,16 @@ def test_every_module_is_in_its_package_layer_table(package):
     names += [d.name for d in folder.iterdir() if (d / "__init__.py").exists()]
     missing = sorted(n for n in names if not _listed(doc, n))
     assert not missing, f"softlube.{package.replace('/', '.')}'s docstring does not list {missing}"
+
+
+def test_every_module_is_in_the_notes_tree():
+    notes = Path(__file__).resolve().parents[1] / "numerics" / "NOTES.md"
+    tree = notes.read_text(encoding="utf-8").split("```")[1]  # the Layers section's tree
+    modules = [p for p in (ROOT / "numerics").rglob("*.py") if p.name != "__init__.py"]
+    assert len(modules) > 40
+    missing = sorted(
+        p.relative_to(ROOT).as_posix()
+        for p in modules
+        if not re.search(rf"(^|[\s,]){re.escape(p.name)}([\s,]|$)", tree, re.MULTILINE)
+    )
+    assert not missing, f"numerics/NOTES.md's layer tree does not list {missing}"
