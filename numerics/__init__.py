@@ -32,7 +32,10 @@ physical
 reference_problems
     named parameter sets shared by tests, benchmarks and verification.
 plotting
-    plots of a solution and of a sweep (matplotlib on first use).
+    plots of a solution and of a sweep on given matplotlib Axes (matplotlib on first use).
+friction_extrema
+    the critical beta (peak of mu(beta)) and beta_0 (mu = mu0) by Newton on the exact
+    sensitivities, with error estimates.
 overflow, files
     inputs whose arithmetic overflows doubles refused as ValueError (``solve``); atomic
     file writes from a new random O_EXCL temporary (what every writer uses).
@@ -50,13 +53,8 @@ reduced/
     the rigid, homogenised and dry models solved, the exact dry contact, ``model="auto"``.
 sweeps/
     resumable parameter sweeps on any Executor.
-friction_extrema
-    the critical beta (peak of mu(beta)) and beta_0 (mu = mu0) by Newton on the exact
-    sensitivities, with error estimates.
 fit/
     contact parameters from a measured Stribeck curve (``softlube.fit``).
-plotting
-    plots of a solution and of a sweep on given matplotlib Axes.
 """
 
 from .errors import ConvergenceError, NonUniqueSolutionError, Status
