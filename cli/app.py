@@ -165,7 +165,8 @@ def _constants_run(a) -> int:
     if a.json:
         print(json_line(table))
     else:
-        print(format_table([(k, v["value"]) for k, v in table.items()]))
+        meanings = {k: v.get("description", "") for k, v in table.items()}
+        print(format_table([(k, v["value"]) for k, v in table.items()], meanings))
     return EXIT_OK
 
 
