@@ -18,7 +18,7 @@ import subprocess
 import sys
 import time
 
-COMMANDS = ("solve", "dry", "constants", "sweep", "figures", "verify", "bench")
+COMMANDS = ("solve", "dry", "constants", "sweep", "figures", "verify", "bench", "fit")
 
 
 def _wall(cmd: list[str]) -> float:

@@ -45,7 +45,6 @@ extensions = [
     "numpydoc",
     "myst_nb",
     "ascii_docstrings",
-    "optional_pages",
 ]
 
 # --- sources ---------------------------------------------------------------------------------

@@ -34,7 +34,10 @@ print(json.dumps(sorted(m for m in sys.modules if m.split(".")[0] in
     [
         ["--version"],
         ["--help"],
-        *[[c, "--help"] for c in ("solve", "dry", "constants", "sweep", "figures", "verify")],
+        *[
+            [c, "--help"]
+            for c in ("solve", "dry", "constants", "sweep", "figures", "verify", "fit")
+        ],
         ["bench", "--help"],
     ],
 )

@@ -47,7 +47,8 @@ _SYMBOLS = {
     "<<": r"\ll",
 }
 _WORD = re.compile(
-    r"^[A-Za-z][a-z]{2,}('s)?$|^[A-Z]{2,}\d*$|^[A-Za-z]+(-[A-Za-z]+)+$|^\d+(st|nd|rd|th)$"
+    r"^[A-Za-z][a-z]{2,}('s)?$|^[A-Z]{2,}\d*$|^[A-Za-z0-9]+(-[A-Za-z]+)+$|^\d+(st|nd|rd|th)$"
+    r"|^[A-Za-z]+_[A-Za-z_]+'s$"  # a name with an underscore and a possessive: solve_bvp's
 )
 _SHORT_WORDS = {"a", "an", "as", "at", "be", "by", "in", "is", "it", "of", "on", "or", "to"}
 
@@ -198,7 +199,7 @@ def _curve(fit, x):
 
 
 def _draw_expected(ax, fit, overlay, record, x, y):
-    label = f"expected: {mathtext(record.expected)}"
+    label = f"expected: {mathtext(textwrap.shorten(record.expected, 48, placeholder=' ...'))}"
     if overlay["kind"] == "slope":
         s = overlay["slope"]
         u = np.log(x) if fit["log_x"] else x
