@@ -33,7 +33,7 @@ SI_MEANINGS = {
     "pressure_scale_Pa": "pressure scale 3L/(4 ell) [Pa]",
 }
 
-__all__ = ["add_arguments", "run", "with_physical"]
+__all__ = ["SI_OPTIONS", "add_arguments", "run", "with_physical"]
 
 _QUANTITIES = (
     ("radius", "cylinder radius R [m]"),
@@ -45,6 +45,14 @@ _QUANTITIES = (
     ("poisson", "coating Poisson ratio nu, in [0, 0.5)"),
     ("amplitude", "pattern cosine amplitude b/2 [m] (default 0: smooth)"),
     ("wavelength", "pattern wavelength 2a [m] (needed with --amplitude)"),
+)
+
+
+#: (argparse dest, option) of every option that only --physical reads
+SI_OPTIONS = (
+    *((f"si_{name}", f"--{name.replace('_', '-')}") for name, _ in _QUANTITIES),
+    ("speeds", "--speeds"),
+    ("store", "--store"),
 )
 
 
@@ -89,48 +97,11 @@ def with_physical(add_solve_arguments, run_solve):
     def add(ap):
         add_solve_arguments(ap)
         add_arguments(ap)
-        # lam, alpha, beta unset unless given: --physical computes them and refuses them
-        ap.set_defaults(**{k: None for k in _COMPUTED})
-        for action in ap._actions:
-            if action.dest in _COMPUTED:
-                action.help += f" (default: {_solve_defaults()[action.dest]:g})"
 
     def dispatch(a):
-        if a.physical:
-            return run(a)
-        for k, v in _solve_defaults().items():
-            if getattr(a, k) is None:
-                setattr(a, k, v)
-        return run_solve(a)
+        return run(a) if a.physical else run_solve(a)
 
     return add, dispatch
-
-
-#: solve options that --physical computes from the SI inputs, so refuses when given
-_COMPUTED = ("lam", "alpha", "beta")
-
-
-def _solve_defaults() -> dict:
-    from .solve import DEFAULTS
-
-    return {k: DEFAULTS[k] for k in _COMPUTED}
-
-
-def _refuse_ignored(a) -> None:
-    """ValueError (exit 2) naming a flag --physical would ignore: --lam, --alpha, --beta
-    (computed from the SI inputs), --store without --speeds, --p-cav with --speeds or
-    without --model cavitation."""
-    for k in _COMPUTED:
-        if getattr(a, k, None) is not None:
-            raise ValueError(
-                f"--{k} cannot be used with --physical: it is computed from the SI inputs"
-            )
-    if a.speeds is None and a.store is not None:
-        raise ValueError("--store applies with --speeds only")
-    if a.speeds is not None and a.p_cav != 0.0:
-        raise ValueError("--p-cav cannot be used with --speeds (the sweep solves at p_cav = 0)")
-    if a.p_cav != 0.0 and a.model != "cavitation":
-        raise ValueError(f"--p-cav applies to --model cavitation only, got --model {a.model}")
 
 
 def _contact(a, speed):
@@ -155,9 +126,10 @@ def _issues(contact) -> list[str]:
 
 
 def run(a) -> int:
+    from .solve import fill_defaults
     from .sweep import parse_spec
 
-    _refuse_ignored(a)
+    fill_defaults(a, ("phase", "tol", "method"))  # lam, alpha, beta come from the contact
     if a.speeds is None:
         return _run_one(a, _contact(a, a.si_speed))
     speeds = parse_spec(a.speeds, "--speeds")

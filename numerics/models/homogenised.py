@@ -24,10 +24,12 @@ model, on a few hundred nodes (:mod:`softlube.numerics.reduced.homogenised`).
 
 Model error. The two-scale expansion p = pbar + k^-1 p1(x, theta) + ... (k = pi/alpha) has
 p1 = int (F - <F>) dtheta, odd in theta against the even F_h, so its mean effect vanishes
-and the first neglected term is O(k^-2): the squares of the fluctuation pressure against the
-local clearance and of the slow-variation scale of the gap::
+and the first neglected term is O(k^-2): the squares of the fluctuation pressure and of the
+slow-variation scale of the gap, each against the thinnest film of the period, the crest
+clearance m = b - |a| (where the averages' h^-n weights sit when the crests nearly touch,
+b -> |a|)::
 
-    E = SAFETY max_x [ (2 |F_1|/(k s))^2 + (|b'|/(k s))^2 ],
+    E = SAFETY max_x [ (2 |F_1|/(k m))^2 + (|b'|/(k m))^2 ],
     F_1 = <F cos theta> = lam ( -a/s^3 + (3/2) h* a b / s^5 ).
 """
 
@@ -43,10 +45,15 @@ from .model import LOAD, Model
 
 __all__ = ["HOMOGENISED", "SAFETY", "averages", "flux", "model_error", "shear_drag", "wall_drag"]
 
-#: measured error / E against the full model (tol 1e-9): 0.04-1.03 on (lam, alpha, beta) =
-#: (100, .1, 1), (1000, .6, 4), (1000, .1, 4), (5, .1, 1), (5, .05, 1), (20, .05, 2),
-#: (1e4, .02, 10), (2, .1, .5), (1, .3, .3): the estimate is 3 E
-SAFETY = 3.0
+#: measured error / E (E without SAFETY) against the full model at tol 1e-10: 0.02-1.01 over
+#: 28 scenes, (lam, alpha, beta) = (100, .1, 1), (1000, .6, 4), (1000, .1, 4), (5, .1, 1),
+#: (5, .05, 1), (20, .05, 2), (1e4, .02, 10), (2, .1, .5), (1, .3, .3), lam {3, 5, 20} x
+#: alpha {.02, .05} x beta {4, 10}, (8, .03, 10), (100, .05, 10), (1000, .05, 10),
+#: (3, .05, 6), (2, .02, 2), (50, .02, 10), (10, .05, 8); largest at beta = 10, lam = 100 and
+#: 1000 (1.01, 0.97). With the clearance s = sqrt(b^2 - a^2) in place of m the ratio reached
+#: 6.6 at beta = 10 (after its factor 3 the estimate was up to 2.2x below the error). The
+#: estimate is 2 E (benchmarks/auto_homogenised.py measures it on 24 more scenes: 0.04-0.42).
+SAFETY = 2.0
 
 
 def averages(b, params: Params):
@@ -94,8 +101,8 @@ def model_error(x, p, c: float, H: float, params: Params) -> float:
     s = np.sqrt(b * b - a * a)
     bp = flux(b, H, params)[0] + cylinder_slope(x, params)
     F1 = params.lam * (-a / s**3 + 1.5 * H * a * b / s**5)
-    kk = params.k
-    return SAFETY * float(np.max((2.0 * np.abs(F1) / (kk * s)) ** 2 + (np.abs(bp) / (kk * s)) ** 2))
+    km = params.k * (b - a)  # k times the crest clearance m
+    return SAFETY * float(np.max((2.0 * np.abs(F1) / km) ** 2 + (np.abs(bp) / km) ** 2))
 
 
 HOMOGENISED = Model(
