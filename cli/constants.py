@@ -38,5 +38,6 @@ def run(a) -> int:
     if a.json:
         print(json_line(table))
     else:
-        print(format_table([(k, v["value"]) for k, v in table.items()]))
+        meanings = {k: v.get("description", "") for k, v in table.items()}
+        print(format_table([(k, v["value"]) for k, v in table.items()], meanings))
     return 0
