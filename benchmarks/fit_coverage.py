@@ -2,7 +2,8 @@
 
     nice -n 10 python benchmarks/fit_coverage.py [--seeds 200] [--out DIR] [--fit shear_modulus,amplitude]
 
-Synthetic data from the model itself: the contact TRUTH (alpha = 0.60, beta = 0.40), 30
+Synthetic data from the model itself: the contact TRUTH (alpha = 0.60, beta = 0.40; or
+FOLD_TRUTH with ``--truth fold``), 30
 speeds log-spaced over lam = 1e-3 .. 1e2, the true curve solved once at tol 1e-9 along one
 continuation line; per seed s (numpy default_rng(s)): mu_i = mu_true,i (1 + 0.02 e_i), e_i
 standard normal, mu_err = 0.02 mu_true (known), and each fitted value's guess the truth
@@ -44,26 +45,31 @@ TRUTH = {
     "wavelength": 7.2e-4,
     "phase": 0.0,
 }
+#: a second truth where the box of guesses reaches a fold of the Stribeck curve (alpha = 0.30,
+#: beta = 0.50: two steady states near lam = 0.017 at beta >~ 0.55, chi2 jumps where the fold
+#: crosses a measured speed): ``--truth fold``
+FOLD_TRUTH = {**TRUTH, "amplitude": 4.5e-6, "wavelength": 3.6e-4}
+TRUTHS = {"default": TRUTH, "fold": FOLD_TRUTH}
 NOISE = 0.02
 N_SPEEDS = 30
 
 
-def true_curve(names):
-    g = groups(TRUTH)
+def true_curve(names, truth):
+    g = groups(truth)
     speeds = np.logspace(-3, 2, N_SPEEDS) / g["lam_per_speed"]
-    line = StribeckModel(speeds, TRUTH, names, tol=1e-9)
-    ev = line.evaluate(np.array([to_variable(n, TRUTH[n]) for n in names]), jacobian=False)
+    line = StribeckModel(speeds, truth, names, tol=1e-9)
+    ev = line.evaluate(np.array([to_variable(n, truth[n]) for n in names]), jacobian=False)
     if ev.failures:
         raise RuntimeError(f"the true curve fails: {ev.failures}")
     return speeds, ev.mu
 
 
-def one_seed(seed, names, speeds, mu_true):
+def one_seed(seed, names, speeds, mu_true, truth):
     rng = np.random.default_rng(seed)
     mu = mu_true * (1.0 + NOISE * rng.standard_normal(mu_true.size))
-    guess = dict(TRUTH)
+    guess = dict(truth)
     for n in names:
-        guess[n] = TRUTH[n] * 2.0 ** rng.uniform(-1.0, 1.0)
+        guess[n] = truth[n] * 2.0 ** rng.uniform(-1.0, 1.0)
     t0, c0 = time.perf_counter(), time.process_time()
     row = {"seed": seed, "guess": {n: guess[n] for n in names}}
     try:
@@ -95,7 +101,7 @@ def wilson(k, n, z=1.96):
     return (c - h, c + h)
 
 
-def summarise(rows, names):
+def summarise(rows, names, truth):
     ok = [r for r in rows if "error" not in r]
     n = len(ok)
     out = {"seeds": len(rows), "fits": n, "errors": [r for r in rows if "error" in r]}
@@ -105,16 +111,16 @@ def summarise(rows, names):
         hi = np.array([r["fitted"][name]["ci95"][1] or np.inf for r in ok])
         val = np.array([r["fitted"][name]["value"] for r in ok])
         se = np.array([r["fitted"][name]["stderr"] for r in ok])
-        inside = (lo <= TRUTH[name]) & (TRUTH[name] <= hi)
+        inside = (lo <= truth[name]) & (truth[name] <= hi)
         inside_all &= inside
-        z = (val - TRUTH[name]) / se
+        z = (val - truth[name]) / se
         out[name] = {
             "coverage": float(inside.mean()),
             "coverage_wilson95": wilson(int(inside.sum()), n),
             "mean_z": float(z.mean()),
             "mean_z_stderr": float(z.std(ddof=1) / math.sqrt(n)),
             "sd_z": float(z.std(ddof=1)),
-            "mean_relative_error": float(np.mean(val / TRUTH[name] - 1)),
+            "mean_relative_error": float(np.mean(val / truth[name] - 1)),
             "median_relative_stderr": float(np.median(se / val)),
             "profile_intervals": int(sum(r["fitted"][name]["interval"] == "profile" for r in ok)),
         }
@@ -146,7 +152,9 @@ def main(argv=None):
     ap.add_argument("--first", type=int, default=0)
     ap.add_argument("--fit", default="shear_modulus,amplitude")
     ap.add_argument("--out", default="benchmarks/measured/fit_coverage")
+    ap.add_argument("--truth", choices=TRUTHS, default="default")
     a = ap.parse_args(argv)
+    truth = TRUTHS[a.truth]
     names = tuple(a.fit.split(","))
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -157,16 +165,16 @@ def main(argv=None):
             r = json.loads(line)
             done[r["seed"]] = r
     t0 = time.perf_counter()
-    speeds, mu_true = true_curve(names)
+    speeds, mu_true = true_curve(names, truth)
     print(
-        f"true curve: {N_SPEEDS} speeds {speeds[0]:.3g} .. {speeds[-1]:.3g} m/s; groups {groups(TRUTH)}"
+        f"true curve: {N_SPEEDS} speeds {speeds[0]:.3g} .. {speeds[-1]:.3g} m/s; groups {groups(truth)}"
     )
     load0 = os.getloadavg()
     with path.open("a") as f:
         for seed in range(a.first, a.first + a.seeds):
             if seed in done:
                 continue
-            row = one_seed(seed, names, speeds, mu_true)
+            row = one_seed(seed, names, speeds, mu_true, truth)
             done[seed] = row
             f.write(json.dumps(row) + "\n")
             f.flush()
@@ -177,9 +185,9 @@ def main(argv=None):
             )
             print(f"seed {seed}: {msg}", flush=True)
     rows = [done[s] for s in range(a.first, a.first + a.seeds) if s in done]
-    summary = summarise(rows, names)
+    summary = summarise(rows, names, truth)
     summary.update(
-        truth=TRUTH,
+        truth=truth,
         fitted=names,
         noise=NOISE,
         speeds=N_SPEEDS,

@@ -61,7 +61,7 @@ def add_arguments(ap) -> None:
         default="full",
         choices=FIT_MODELS,
         help="full: full Sommerfeld (negative pressures kept); cavitation: mass-conserving "
-        "cavitation",
+        "cavitation (refused: its exact sensitivities are not implemented)",
     )
     ap.add_argument(
         "--tol",

@@ -119,8 +119,7 @@ def add_output_arguments(ap) -> None:
         action="store_true",
         help="also the exact derivatives dQ/dtheta of Q = c, h_star, mu, drag, lift in "
         "theta = lam, alpha, beta, phase, with their error estimates (JSON fields "
-        '"sensitivities" and "sensitivity_errors"); --model full or cavitation, --method '
-        "newton",
+        '"sensitivities" and "sensitivity_errors"); --model full, --method newton',
     )
     ap.add_argument(
         "--profile",
@@ -167,10 +166,10 @@ def run(a) -> int:
     from .. import numerics as n
 
     profile = check_profile_path(a.profile) if a.profile is not None else None
-    if a.sensitivities and (a.model not in ("full", "cavitation") or a.method != "newton"):
+    if a.sensitivities and (a.model != "full" or a.method != "newton"):
         raise ValueError(
-            "--sensitivities needs --model full or cavitation with --method newton, got "
-            f"--model {a.model} --method {a.method}"
+            "--sensitivities needs --model full with --method newton (the cavitation "
+            f"model's are not implemented), got --model {a.model} --method {a.method}"
         )
     plot = plot_target(a)
     params = n.Params(a.lam, a.alpha, a.beta, a.phase)

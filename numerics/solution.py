@@ -138,8 +138,8 @@ class Solution:
         Newton system), each with an error estimate from the same Richardson pair and
         far-field widening as the values: a frozen
         :class:`~softlube.numerics.solvers.sensitivities.Sensitivities`
-        (``estimate=False`` skips the estimate's re-solves). Models "full" and
-        "cavitation", method "newton"."""
+        (``estimate=False`` skips the estimate's re-solves). Model "full", method
+        "newton" (ValueError for any other)."""
         from .solvers.sensitivities import sensitivities
 
         return sensitivities(self, estimate=estimate)

@@ -90,6 +90,7 @@ def test_combinations_the_curve_cannot_separate_are_named(no_solves):
         ({"contact": {**SMOOTH, "poisson": 0.7}}, r"poisson must be in \[0, 0.5\)"),
         ({"contact": {**SMOOTH, "amplitude": 1e-6}}, "wavelength must be given"),
         ({"model": "rigid"}, "model must be one of full, cavitation"),
+        ({"model": "cavitation"}, "implemented for model full only"),
         ({"speeds": [1.0, 1.0, 2.0]}, "speeds must be distinct"),
     ],
 )

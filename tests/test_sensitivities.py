@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from box_strategies import budget, fast_box
+from box_strategies import budget, fast_box, whole_box
 from hypothesis import given, settings
 
 from softlube import numerics as n
@@ -169,7 +169,9 @@ def test_discrete_sensitivities_are_the_derivative_of_the_discrete_solution(poin
 def _tight_fd(params, theta, tol=1e-11):
     # alpha: the pattern phase at x moves by x pi/alpha^2 per unit alpha; mu(alpha) has a
     # large third derivative (h = 1e-3 at alpha = 0.3 misses by 0.9%): a step ~1e-4 alpha
-    h = 1e-4 * params.alpha if theta == "alpha" else 1e-3 * max(1.0, abs(getattr(params, theta)))
+    h = {"alpha": 1e-4 * params.alpha, "lam": 1e-3 * params.lam}.get(
+        theta, 1e-3 * max(1.0, abs(getattr(params, theta)))
+    )
 
     def q(p):
         s = n.solve(p, tol=tol)
@@ -336,6 +338,24 @@ def test_box_sample_discrete_derivatives_and_lift(params):
         for i in (0, 2):
             assert abs(S.values[i, j] - fd[i]) <= 1e-6 * abs(S.values[i, j]) + 3 * err[i] + 1e-10
     assert np.all(np.abs(S.values[4]) < 1e-10)
+
+
+@pytest.mark.slow
+@settings(max_examples=budget(3))
+@given(whole_box())
+def test_whole_box_sample_against_tight_solves(params):
+    """Anywhere in the box (lam down to 1e-3, alpha to 0.02, |beta| to 10): d mu/d lam and
+    d mu/d beta of the solver's answer against Richardson differences of tol-1e-10 solves,
+    within three times the two estimates (where the solves converge: a ConvergenceError is
+    the solver's documented answer there, not a wrong derivative)."""
+    try:
+        S = n.solve(params, tol=1e-8).sensitivities()
+        for theta in ("lam", "beta"):
+            fd, fd_err = _tight_fd(params, theta, tol=1e-10)
+            v, e = S.value("mu", theta), S.error("mu", theta)
+            assert abs(v - fd[2]) <= 3 * (e + fd_err[2]), (theta, v, fd[2], e, fd_err[2])
+    except n.ConvergenceError:
+        return
 
 
 # ----------------------------------------------------------------------- interface

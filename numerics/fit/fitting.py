@@ -162,6 +162,8 @@ def fit(
     mu_err : array-like, optional
         One standard deviation of each mu; without it the fit is unweighted.
     model : {"full", "cavitation"}
+        "cavitation" is refused (ValueError): its exact sensitivities, the fit's Jacobian,
+        are not implemented.
     tol : float
         tol of every solve.
     grid, max_starts : int

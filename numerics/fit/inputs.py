@@ -94,6 +94,11 @@ def check_inputs(speeds, mu, contact, fit, mu_err, model, grid, max_starts) -> F
     """Every check of the fit's inputs, in the order a user would fix them."""
     if model not in MODELS:
         raise ValueError(f"model must be one of {', '.join(MODELS)}, got {model!r}")
+    if model != "full":
+        raise ValueError(
+            f"model {model}: the fit's Jacobian needs that model's exact sensitivities, which "
+            "are implemented for model full only"
+        )
     for name, v, lo in (("grid", grid, 1), ("max_starts", max_starts, 1)):
         if isinstance(v, bool) or not isinstance(v, int) or v < lo:
             raise ValueError(f"{name} must be an integer >= {lo}, got {v!r}")

@@ -274,7 +274,8 @@ def sensitivities(
     if solution.model != "full" or solution.method != "newton":
         raise ValueError(
             "sensitivities need a solution of model 'full' by method 'newton' (the "
-            f"Hermite-Simpson system); got model {solution.model!r}, method {solution.method!r}"
+            "Hermite-Simpson system; the cavitation model's are not implemented); got model "
+            f"{solution.model!r}, method {solution.method!r}"
         )
     check_model(FULL_SOMMERFELD)
     system, z, J = solution_system(solution, settings)
