@@ -64,6 +64,7 @@ from ..models.cavitation import cavity_indicator, fischer_burmeister, flux, righ
 from ..models.far_field import load_tail, pressure_tail
 from ..models.full_sommerfeld import LOAD
 from ..params import Params
+from .interval import hermite_load, hermite_midpoint
 from .mesh import Mesh
 
 __all__ = [
@@ -142,7 +143,7 @@ def interval_state(mesh: Mesh, z: np.ndarray, lam: float) -> dict:
     hR = p[1:] + mesh.g[1:] - c
     FL, FLh, FLt, FLH = flux(hL, th[:-1], Hl, lam)
     FR, FRh, FRt, FRH = flux(hR, th[1:], Hl, lam)
-    pm = 0.5 * (p[:-1] + p[1:]) + mesh.d * (FL - FR) / 8.0
+    pm = hermite_midpoint(mesh.d, p, FL, FR)
     hm = pm + mesh.gm - c
     Fm, Fmh, Fmt, FmH = flux(hm, m, Hl, lam)
     return {
@@ -218,7 +219,7 @@ def residual_and_jacobian(
     hn = p[-1] + mesh.g[-1] - c
     Wl, Wlc, Wlh = load_tail(x0, None, c, H[0], params)
     rt = right_tails(xn, c, H[-1], params, p_cav)
-    Q = d * 0.5 * (p[:-1] + p[1:]) + d * d * (FL - FR) / 12.0
+    Q = hermite_load(d, p, FL, FR)
     e_n, e_m = (0.0, 0.0) if smoothing is None else smoothing
     fbn, fbn_a, fbn_b = fischer_burmeister((p - p_cav) / P_s, 1.0 - th, e_n)
     fbm, fbm_a, fbm_b = fischer_burmeister((pm - p_cav) / P_s, 1.0 - m, e_m)

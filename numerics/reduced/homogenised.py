@@ -36,8 +36,8 @@ from ..models.homogenised import HOMOGENISED, model_error
 from ..params import Params
 from ..relative_error import max_relative_error
 from ..solution import Solution
+from ..solvers.full_hooks import solve_newton
 from ..solvers.newton import newton
-from ..solvers.strategy import solve_newton
 
 __all__ = ["solve_homogenised"]
 
