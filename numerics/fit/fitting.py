@@ -45,7 +45,8 @@ __all__ = ["GRID_SPAN", "fit"]
 GRID_SPAN = {"log": 0.46, "phase": 1.0, "poisson": 0.5}
 SAME_MINIMUM = 1e-3  # two polished minima closer than this in every fit variable are one
 POLISH = {"method": "trf", "ftol": 1e-10, "xtol": 1e-8, "gtol": 1e-10, "max_nfev": 40}
-PROFILE_POLISH = {**POLISH, "max_nfev": 15}  # the other variables at one profile point
+PROFILE_POLISH = {**POLISH, "max_nfev": 10}  # the other variables at one profile point
+PROFILE_BUDGET = 120  # line evaluations for all the profile intervals of one fit
 
 
 class _Objective:
@@ -221,7 +222,11 @@ def _record(data, obj, line, u, best, minima, chi2_grid, shape, t0, tol) -> FitR
     Jw = ev.jacobian / obj.sigma[:, None]
     cov = intervals.covariance(Jw, scale)
 
+    spent0 = line.evaluations
+
     def profile_at(j, value, guess):
+        if line.evaluations - spent0 > PROFILE_BUDGET:
+            raise intervals.ProfileBudget
         if len(names) == 1:
             return obj.chi2(np.array([value]))
         return 2 * _polish(obj, guess, fixed=(j, value)).cost

@@ -16,7 +16,9 @@ s^2 q^2. Otherwise each end is the root of the profile likelihood
 
 found by the secant method from the Jacobian end, the other variables polished at each t
 (for one fitted variable, P_j is chi2 itself). An end the profile does not reach within
-``PROFILE_REACH`` q is unbounded (None).
+``PROFILE_REACH`` q is unbounded (None). ``profile_at`` may raise :class:`ProfileBudget`
+when the fit's budget for profiles is spent: the end is then None too and the interval's
+kind says "profile (budget spent)".
 """
 
 from __future__ import annotations
@@ -26,12 +28,16 @@ import math
 import numpy as np
 from scipy import stats
 
-__all__ = ["PROFILE_REACH", "TRUST", "covariance", "interval", "quantile"]
+__all__ = ["PROFILE_REACH", "TRUST", "ProfileBudget", "covariance", "interval", "quantile"]
 
 TRUST = 0.2  # |measured/predicted Delta chi2 - 1| at both Jacobian ends
 PROFILE_REACH = 4.0  # the profile end is searched for up to 4 q from the optimum
 PROFILE_RTOL = 0.02  # |Delta chi2/target - 1| at a profile end
 PROFILE_STEPS = 6
+
+
+class ProfileBudget(Exception):
+    """Raised by a profile evaluation when the fit's budget for profiles is spent."""
 
 
 def covariance(J: np.ndarray, scale: float) -> np.ndarray:
@@ -58,10 +64,14 @@ def interval(j: int, u_opt, cov, q: float, scale: float, chi2_opt: float, chi2_a
     lin = (u_opt[j] - q * sd, u_opt[j] + q * sd)
     if all(abs(r - 1.0) <= TRUST for r in ratios):
         return lin[0], lin[1], "jacobian", ratios
-    ends = []
+    ends, kind = [], "profile"
     for sign, r in zip((-1.0, 1.0), ratios, strict=True):
-        ends.append(_profile_end(j, u_opt, d, sd, sign, q, r, target, chi2_opt, profile_at))
-    return ends[0], ends[1], "profile", ratios
+        try:
+            ends.append(_profile_end(j, u_opt, d, sd, sign, q, r, target, chi2_opt, profile_at))
+        except ProfileBudget:
+            ends.append(None)
+            kind = "profile (budget spent)"
+    return ends[0], ends[1], kind, ratios
 
 
 def _profile_end(j, u_opt, d, sd, sign, q, ratio, target, chi2_opt, profile_at):
