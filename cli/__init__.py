@@ -6,6 +6,8 @@ app
     the parser, the subcommand table and :func:`main` (exit codes, signals, logging).
 solve, physical
     ``softlube solve`` in dimensionless and in SI units (``--physical``, ``--speeds``).
+dry
+    ``softlube dry`` and ``softlube constants``.
 sweep, figures, bench, verify
     ``softlube sweep``, ``softlube figures``, ``softlube bench``, ``softlube verify``.
 output

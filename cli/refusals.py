@@ -4,7 +4,8 @@
 would not use in the combination given (``--lam`` with ``--physical``, which computes lam
 from the SI quantities; ``--profile`` with ``--speeds``; an SI quantity without
 ``--physical``; ``--method`` with a reduced model; ``--solver-tol`` without ``--solver``, ...)
-is an error naming the option and what it needs. Options whose use depends on whether they
+is an error naming the option and what it needs. (``--physical``'s own combinations are
+refused by :mod:`softlube.cli.physical`, where they are read.) Options whose use depends on whether they
 were given at all have ``None`` as their parser default, and the commands fill in the real
 default (``cli.solve.DEFAULTS``), so that "given" can be told from "defaulted".
 """
@@ -53,26 +54,10 @@ def _solve_dimensionless(a) -> None:
 
 
 def _solve_physical(a) -> None:
-    for dest, instead in (
-        ("lam", "--speed"),
-        ("alpha", "--wavelength"),
-        ("beta", "--amplitude"),
-    ):
-        if _given(a, dest):
-            raise ValueError(
-                f"--{dest} would be ignored with --physical (it is computed from the SI "
-                f"quantities; give {instead} instead)"
-            )
-    if _given(a, "speeds"):
-        if _given(a, "si_speed"):
-            raise ValueError("give --speed (one speed) or --speeds (several), not both")
-        if _given(a, "profile"):
-            raise ValueError(
-                "--profile writes one solution's profile; with --speeds there are several "
-                "(use --speed for one speed)"
-            )
-    elif _given(a, "store"):
-        raise ValueError("--store keeps the results of --speeds; without --speeds it is unused")
+    # --lam, --alpha, --beta, --store without --speeds, --p-cav and --profile with --speeds:
+    # cli.physical refuses them where it reads the options (_refuse_ignored, _run_stribeck)
+    if _given(a, "speeds") and _given(a, "si_speed"):
+        raise ValueError("give --speed (one speed) or --speeds (several), not both")
 
 
 def _solve(a) -> None:

@@ -15,7 +15,7 @@ from .names import METHODS, MODELS
 from .output import add_figure_arguments, format_table, json_line, plot_target
 from .profile import PROFILE_FORMATS, check_profile_path, write_profile
 
-__all__ = ["DEFAULTS", "add_arguments", "fill_defaults", "run"]
+__all__ = ["DEFAULTS", "add_arguments", "fill_defaults", "run", "sensitivity_table"]
 
 log = logging.getLogger(__name__)
 
@@ -43,15 +43,14 @@ def add_arguments(ap) -> None:
         type=float,
         default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="L",
-        help=f"speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0 (default: {DEFAULTS['lam']:g})",
+        help="speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0",
     )
     ap.add_argument(
         "--alpha",
         type=float,
         default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="A",
-        help="pattern half-wavelength a/ell; any finite alpha > 0 "
-        f"(default: {DEFAULTS['alpha']:g})",
+        help="pattern half-wavelength a/ell; any finite alpha > 0",
     )
     ap.add_argument(
         "--beta",
@@ -59,7 +58,7 @@ def add_arguments(ap) -> None:
         default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="B",
         help="pattern amplitude 2Rb/ell^2; any finite real (beta < 0 is the "
-        f"pattern shifted by half a period) (default: {DEFAULTS['beta']:g})",
+        "pattern shifted by half a period)",
     )
     ap.add_argument(
         "--phase",
@@ -119,6 +118,14 @@ def add_output_arguments(ap) -> None:
         "instead of a table",
     )
     ap.add_argument(
+        "--sensitivities",
+        action="store_true",
+        help="also the exact derivatives dQ/dtheta of Q = c, h_star, mu, drag, lift in "
+        "theta = lam, alpha, beta, phase, with their error estimates (JSON fields "
+        '"sensitivities" and "sensitivity_errors"); --model full or cavitation, --method '
+        "newton",
+    )
+    ap.add_argument(
         "--profile",
         metavar="FILE",
         default=None,
@@ -171,6 +178,11 @@ def run(a) -> int:
 
     fill_defaults(a)
     profile = check_profile_path(a.profile) if a.profile is not None else None
+    if a.sensitivities and (a.model not in ("full", "cavitation") or a.method != "newton"):
+        raise ValueError(
+            "--sensitivities needs --model full or cavitation with --method newton, got "
+            f"--model {a.model} --method {a.method}"
+        )
     plot = plot_target(a)
     params = n.Params(a.lam, a.alpha, a.beta, a.phase)
     log.info(
@@ -202,10 +214,31 @@ def run(a) -> int:
         write_solution_plot(sol, plot)
         log.info("plot written to %s", plot.path)
     d = sol.to_dict()
+    sens = sol.sensitivities().to_dict() if a.sensitivities else {}
+    d.update(sens)
     if a.json:
         print(json_line(d))
     else:
         print(format_table([(k, d[k]) for k in TABLE_KEYS]))
+        if sens:
+            print(sensitivity_table(sens))
         for note in sol.notes:
             print(f"note  {note}")
     return 0
+
+
+def sensitivity_table(sens: dict) -> str:
+    """dQ/dtheta as a table: one row per Q, one column per theta, each "value +- error"."""
+    values, errors = sens["sensitivities"], sens["sensitivity_errors"]
+    thetas = list(next(iter(values.values())))
+    w = 25
+    head = "d/d".ljust(8) + "".join(f"{t:>{w}}" for t in thetas)
+    rows = [head]
+    for q, row in values.items():
+        cells = []
+        for t in thetas:
+            e = errors[q][t]
+            cell = f"{row[t]:.6g}" + ("" if e is None else f" +- {e:.1e}")
+            cells.append(f"{cell:>{w}}")
+        rows.append(q.ljust(8) + "".join(cells))
+    return "\n".join(rows)

@@ -13,6 +13,7 @@ import pytest
 
 from softlube import numerics as n
 from softlube.asymptotics import swift_stieber as ss
+from softlube.numerics.discretisation import cavitation_forces, cavitation_meshes
 from softlube.numerics.discretisation import cavitation_rows as cd
 from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.models import cavitation
@@ -225,7 +226,6 @@ def test_patterned_zones_conserve_mass(patterned):
 def test_a_carried_state_keeps_each_nodes_regime():
     # an exact-looking state with an interior zone (a reformation, where theta jumps to 1)
     # and an exit zone: p > 0 and theta = 1 outside the zones, p = 0 and theta = h*/h inside
-    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(1.0, 0.1, 0.5)
     x = np.linspace(-3.0, 3.0, 61)
@@ -245,7 +245,7 @@ def test_a_carried_state_keeps_each_nodes_regime():
     z = cd.pack(p, th, np.full(x.size, H), thm, c)
     rng = np.random.default_rng(1)
     x_new = np.unique(np.concatenate([x, m.xm, rng.uniform(-3.0, 3.0, 200)]))
-    m2, z2 = cn.interpolate(m, z, P, x_new, regimes=True)
+    m2, z2 = cavitation_meshes.interpolate(m, z, P, x_new, regimes=True)
     p2, th2, _, mm2, c2 = cd.unpack(z2)
     cav2 = th2 < 1.0
     # the complementarity holds exactly, and a cavity carries its Couette flux theta h = h*
@@ -258,7 +258,7 @@ def test_a_carried_state_keeps_each_nodes_regime():
         assert np.array_equal(cav2[k], cs_)
     # linear interpolation of theta across the jump (regimes=False) leaves new nodes with
     # 0.7 < theta < 1 and p > 0 next to the reformation point: what this avoids
-    _, zl = cn.interpolate(m, z, P, x_new)
+    _, zl = cavitation_meshes.interpolate(m, z, P, x_new)
     pl, thl = cd.unpack(zl)[:2]
     assert np.any((thl < 1.0) & (thl > 0.7) & (pl > 1e-3))
 
@@ -356,8 +356,6 @@ def test_reformation_interval_integrals_are_split_at_the_front():
     # Simpson's rule across the interval was 12% off in the wall drag here
     from scipy.integrate import quad
 
-    from softlube.numerics.solvers import cavitation as cs
-
     lam, c, H, p7 = 2.0, -1.0, 1.0, 0.03
     P = n.Params(lam, 0.1, 0.0)
     x = np.linspace(-1.0, 1.0, 11)
@@ -393,7 +391,7 @@ def test_reformation_interval_integrals_are_split_at_the_front():
         two(lambda t: 0.0, lambda t: -2 * t * pf(t)),
         two(lambda t: 0.0, pf),
     ]
-    (e, parts), *rest = cs._reformation_intervals(
+    (e, parts), *rest = cavitation_forces.reformation_intervals(
         mesh, z, P, 0.0, n.DEFAULT_SETTINGS.cavitation.front_p_rounding
     )
     assert e == 6 and not rest
@@ -464,9 +462,9 @@ def test_small_lam_box_point_with_interior_fronts_matches_the_zone_reference():
 def test_a_front_that_is_not_moved_is_refused(monkeypatch):
     # the guard behind the moves: with them disabled the lam 27.7 scene's state (R = 24.7)
     # is refused with the diagnostics, not returned
-    from softlube.numerics.solvers import cavitation as cs
+    from softlube.numerics.solvers import cavitation_context
 
-    monkeypatch.setattr(cs, "moved_fronts", lambda *a: None)
+    monkeypatch.setattr(cavitation_context, "moved_fronts", lambda *a: None)
     with pytest.raises(n.ConvergenceError, match="times what the film builds") as exc:
         n.solve(FRONT_SCENE, tol=1e-6, model="cavitation")
     assert exc.value.stage == "cavitation reformation"
@@ -603,7 +601,6 @@ def test_a_carried_state_beyond_the_old_ends_takes_the_far_field():
     # theta = h*/h in a ruptured exit), not the log-linear film's constant extrapolation
     # (p = -151 at lam = 7.9e-3, numerics/NOTES.md)
     from softlube.numerics.models.far_field import pressure_tail
-    from softlube.numerics.solvers import semismooth as cn
 
     P = n.Params(1.0, 0.1, 0.5)
     x = np.linspace(-20.0, 20.0, 401)
@@ -616,7 +613,7 @@ def test_a_carried_state_beyond_the_old_ends_takes_the_far_field():
     z = cd.pack(p, th, np.full(x.size, H), thm, c)
     x_new = np.linspace(-24.0, 24.0, 961)
     for kw in ({"film_linear": True}, {"regimes": True, "film_linear": True}):
-        m2, z2 = cn.interpolate(m, z, P, x_new, **kw)
+        m2, z2 = cavitation_meshes.interpolate(m, z, P, x_new, **kw)
         p2, th2 = cd.unpack(z2)[:2]
         left, right = x_new < -20.0, x_new > 20.0
         T = np.zeros(x_new.size)
@@ -670,3 +667,78 @@ def test_a_reformation_front_crossing_a_node_does_not_stall_the_beta_leg():
         )
     assert exc.value.stage == "cavitation mesh refinement"
     assert exc.value.params["beta"] == pytest.approx(4.895243118156342, rel=1e-12)
+
+
+def test_negative_p_cav_is_continuous_as_p_cav_goes_to_zero():
+    # p_cav < 0 (a liquid that holds some tension): behind the exit the cavity reforms into
+    # the full-film far field where T(x) ~ -lam/(3 x^3) rises to p_cav, at x_r =
+    # (lam/(3|p_cav|))^(1/3). The cavity's load deficit, ~p_cav x_r ~ -|p_cav|^(2/3), moves c
+    # by ~|p_cav|^(2/3); the full film beyond x_r adds the Couette drag int_{x_r}^inf
+    # 2 lam/(3 x^2) = 2 lam/(3 x_r) ~ |p_cav|^(1/3) to mu. So both go to the p_cav = 0 answer
+    # with those exponents (measured 0.65-0.66 and 0.34-0.35 here), and p >= p_cav
+    P = n.Params(5.0, 0.1, 0.0)
+    s0 = n.solve(P, tol=1e-6, model="cavitation")
+    dc, dmu = [], []
+    for p_cav in (-1e-5, -1e-4, -1e-3):
+        s = n.solve(P, tol=1e-6, model="cavitation", p_cav=p_cav)
+        assert s.p_cav == p_cav and s.to_dict()["p_cav"] == p_cav
+        assert s.p.min() >= p_cav - 1e-15 * abs(s.p).max() and s.theta.max() <= 1.0
+        dc.append(abs(s.c - s0.c))
+        dmu.append(abs(s.mu - s0.mu))
+    slope_c = np.polyfit(np.log10([1e-5, 1e-4, 1e-3]), np.log10(dc), 1)[0]
+    slope_mu = np.polyfit(np.log10([1e-5, 1e-4, 1e-3]), np.log10(dmu), 1)[0]
+    assert abs(slope_c - 2 / 3) < 0.05 and abs(slope_mu - 1 / 3) < 0.05, (slope_c, slope_mu)
+    # the reformation point where the series says (the zone's end is the first full node)
+    x_r = (P.lam / (3 * 1e-3)) ** (1 / 3)
+    assert abs(s.cavitated_zones[-1][1] - x_r) < 0.05 * x_r
+
+
+_SI = [
+    "--radius", "0.01", "--load", "100", "--viscosity", "0.1", "--speed", "0.2",
+    "--thickness", "1e-4", "--shear-modulus", "1e6", "--poisson", "0.3",
+]  # fmt: skip
+
+
+def test_physical_solve_honours_model_cavitation_and_p_cav(capsys):
+    # `softlube solve --physical ... --model cavitation --p-cav P` solves the cavitation
+    # model at the contact's lam (the same answer as the dimensionless solve there), and
+    # refuses, with exit 2 naming it, a flag it would ignore; a negative value parses
+    # without "=" (--p-cav -1e-3)
+    import json
+
+    from softlube.cli.app import main
+
+    cav = ["--model", "cavitation", "--p-cav", "-1e-3", "--tol", "1e-5", "--json"]
+    assert main(["solve", "--physical", *_SI, *cav]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["model"] == "cavitation" and d["p_cav"] == -1e-3 and d["cavitated_zones"]
+    P = n.Params(d["lam"], d["alpha"], d["beta"], d["phase"])
+    s = n.solve(P, tol=1e-5, model="cavitation", p_cav=-1e-3)
+    assert (s.c, s.h_star, s.mu) == (d["c"], d["h_star"], d["mu"])
+    for flag in (["--lam", "2"], ["--alpha", "0.1"], ["--beta", "1"]):
+        assert main(["solve", "--physical", *_SI, *flag]) == 2
+        assert flag[0] in capsys.readouterr().err
+    assert main(["solve", "--physical", *_SI, "--p-cav", "-1e-3"]) == 2  # full model
+    assert "--p-cav" in capsys.readouterr().err
+
+
+def test_cavitation_profiles_carry_theta_and_p_cav(tmp_path, capsys):
+    from softlube.cli.app import main
+
+    out = tmp_path / "prof.npz"
+    args = ["solve", "--lam", "5", "--beta", "0", "--model", "cavitation", "--tol", "1e-5"]
+    assert main([*args, "--p-cav", "-1e-3", "--profile", str(out)]) == 0
+    z = np.load(out)
+    assert float(z["p_cav"]) == -1e-3
+    theta, h, p = z["theta"], z["h"], z["p"]
+    cav = theta < 1.0
+    # in a cavity p = p_cav and theta h = h* (the Couette flux), elsewhere theta = 1
+    assert cav.any() and np.all(np.abs(p[cav] + 1e-3) < 1e-12)
+    assert np.abs(theta[cav] * h[cav] / float(z["h_star"]) - 1.0).max() < 1e-8
+    csv = tmp_path / "prof.csv"
+    assert main([*args, "--profile", str(csv)]) == 0
+    assert csv.read_text().splitlines()[0].split(",")[-1] == "theta"
+    import json
+
+    meta = json.loads((tmp_path / "prof.csv.json").read_text())
+    assert meta["p_cav"] == 0.0 and "theta" in meta["columns"]
