@@ -187,8 +187,6 @@ def _run_stribeck(a, contacts) -> int:
     from ..numerics.sweeps.sweep import sweep
 
     plot = plot_target(a)
-    if getattr(a, "profile", None):
-        raise ValueError("--profile is for one speed (--speed), not --speeds")
     issues = sorted({m for c in contacts for m in _issues(c)})
     for m in issues:
         print(f"softlube: warning: {m}", file=sys.stderr)

@@ -4,7 +4,8 @@
 would not use in the combination given (``--lam`` with ``--physical``, which computes lam
 from the SI quantities; ``--profile`` with ``--speeds``; an SI quantity without
 ``--physical``; ``--method`` with a reduced model; ``--solver-tol`` without ``--solver``, ...)
-is an error naming the option and what it needs. Options whose use depends on whether they
+is an error naming the option and what it needs. (``--physical``'s own combinations are
+refused by :mod:`softlube.cli.physical`, where they are read.) Options whose use depends on whether they
 were given at all have ``None`` as their parser default, and the commands fill in the real
 default (``cli.solve.DEFAULTS``), so that "given" can be told from "defaulted".
 """

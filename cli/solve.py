@@ -43,15 +43,14 @@ def add_arguments(ap) -> None:
         type=float,
         default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="L",
-        help=f"speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0 (default: {DEFAULTS['lam']:g})",
+        help="speed lam = 32 eta v R^2/(L ell^2); any finite lam > 0",
     )
     ap.add_argument(
         "--alpha",
         type=float,
         default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="A",
-        help="pattern half-wavelength a/ell; any finite alpha > 0 "
-        f"(default: {DEFAULTS['alpha']:g})",
+        help="pattern half-wavelength a/ell; any finite alpha > 0",
     )
     ap.add_argument(
         "--beta",
@@ -59,7 +58,7 @@ def add_arguments(ap) -> None:
         default=None,  # None: not given (cli.refusals); run() fills in DEFAULTS
         metavar="B",
         help="pattern amplitude 2Rb/ell^2; any finite real (beta < 0 is the "
-        f"pattern shifted by half a period) (default: {DEFAULTS['beta']:g})",
+        "pattern shifted by half a period)",
     )
     ap.add_argument(
         "--phase",
