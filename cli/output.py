@@ -153,15 +153,13 @@ def figure_target(path, fmt: str | None, dpi, flag: str = "--plot") -> FigureTar
 def save_figure(fig, path, *, fmt: str, dpi: float) -> Path:
     """Save a matplotlib Figure to ``path`` in ``fmt`` at ``dpi`` (atomically: temp + rename);
     ValueError naming the path when it cannot be written."""
-    import os
+    from ..numerics.files import open_atomic
 
     path = Path(path)
     dpi = check_dpi(dpi)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
-        fig.savefig(tmp, format=fmt, dpi=dpi)
-        os.replace(tmp, path)
+        with open_atomic(path, "wb") as fh:
+            fig.savefig(fh, format=fmt, dpi=dpi)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise ValueError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
     return path

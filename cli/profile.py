@@ -28,7 +28,6 @@ as arrays, the scalars ``model, method, c, h_star, mu, error_estimate, version, 
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 __all__ = ["PROFILE_FORMATS", "check_profile_path", "profile_columns", "write_profile"]
@@ -125,13 +124,13 @@ def _metadata(sol, version, columns, totals, extra) -> dict:
 
 
 def _atomic(path: Path, write) -> None:
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    """``write(f)`` into a new random temporary (O_EXCL), renamed over ``path``."""
+    from ..numerics.files import open_atomic
+
     try:
-        with open(tmp, "wb") as f:
+        with open_atomic(path, "wb") as f:
             write(f)
-        os.replace(tmp, path)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise ValueError(f"--profile: cannot write {str(path)!r}: {exc.strerror or exc}") from None
 
 

@@ -36,6 +36,9 @@ plotting
 friction_extrema
     the critical beta (peak of mu(beta)) and beta_0 (mu = mu0) by Newton on the exact
     sensitivities, with error estimates.
+overflow, files
+    inputs whose arithmetic overflows doubles refused as ValueError (``solve``); atomic
+    file writes from a new random O_EXCL temporary (what every writer uses).
 models/
     the equations of each model (:mod:`softlube.numerics.models`): where a new model goes.
 discretisation/
