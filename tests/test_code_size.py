@@ -28,9 +28,6 @@ ROOT = Path(softlube.__file__).resolve().parent
 
 #: (module path relative to the package root, function name) -> why it is still long
 LONG_FUNCTIONS = {
-    ("numerics/discretisation/cavitation_rows.py", "residual_and_jacobian"): (
-        "cavitation rows: the strategy helper splits it (issue 21 item 2)"
-    ),
 }
 
 #: module path relative to the package root -> why it is still long

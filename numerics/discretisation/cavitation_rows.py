@@ -252,68 +252,117 @@ def residual_and_jacobian(
     if not jacobian:
         return r, None
 
-    i4 = 4 * np.arange(n)  # column of p_i; theta_i +1, H_i +2, m_i +3, p_{i+1} +4, theta_{i+1} +5
-    pm_cols, pm_c = midpoint_pressure_partials(d, v)
-    Fmh = v["Fmh"]
-    Fm_cols = {k: Fmh * val for k, val in pm_cols.items()}
-    Fm_cols[2] = Fm_cols[2] + v["FmH"]
-    Fm_cols[3] = v["Fmt"]
-    Fm_c = Fmh * (pm_c - 1.0)
-    FL_cols = {0: v["FLh"], 1: v["FLt"], 2: v["FLH"]}
-    FR_cols = {4: v["FRh"], 5: v["FRt"], 2: v["FRH"]}
-    rows, cols, vals = [], [], []
+    fb = (fbn_a, fbn_b, fbm_a, fbm_b, fbm)
+    blend = (w, k_w, s, s_t, gL, big, den)
+    ends = (T0c, T0h, Tnc, Tnh, right_full, hn, Wlc, Wlh, rt)
+    return r, _jacobian(mesh, v, P_s, th, H, fb, blend, ends)
 
-    def add(row, col, val):
+
+class _Entries:
+    """COO entries of the sparse core in the order they are added (the CSC conversion sums
+    duplicates in that order)."""
+
+    def __init__(self):
+        self.rows, self.cols, self.vals = [], [], []
+
+    def add(self, row, col, val):
         rr, cc, vv = np.broadcast_arrays(np.atleast_1d(row), np.atleast_1d(col), np.atleast_1d(val))
-        rows.append(rr.ravel())
-        cols.append(cc.ravel())
-        vals.append(vv.ravel())
+        self.rows.append(rr.ravel())
+        self.cols.append(cc.ravel())
+        self.vals.append(vv.ravel())
 
-    add(0, 0, 1.0)
-    add(0, 2, -T0h)
-    add(1, 0, fbn_a[0] / P_s)
-    add(1, 1, -fbn_b[0])
+    def matrix(self, N: int) -> sps.csc_matrix:
+        data = (np.concatenate(self.vals), (np.concatenate(self.rows), np.concatenate(self.cols)))
+        return sps.csc_matrix(data, shape=(N, N))
+
+
+def _jacobian(mesh: Mesh, v: dict, P_s: float, th, H, fb, blend, ends) -> CavJacobian:
+    """The bordered Jacobian of :func:`residual_and_jacobian` from what it evaluated: ``v``
+    its :func:`interval_state`, ``fb`` the Fischer-Burmeister partials (nodes a, b;
+    midpoints a, b) and the midpoint value, ``blend`` the reformation rows' (w, k_w, s,
+    ds/dtheta, g_L, h_L >= h*, max(h_L, h*)), ``ends`` the far-field partials
+    (T0_c, T0_h*, Tn_c, Tn_h*, right end full, h_n, W_c, W_h*, the right tails)."""
+    d = mesh.d
+    n = d.size
+    N = 4 * n + 3
+    fbn_a, fbn_b, fbm_a, fbm_b, fbm = fb
+    w = blend[0]
+    T0c, T0h, Tnc, Tnh, right_full, hn, Wlc, Wlh, rt = ends
+    i4 = 4 * np.arange(n)  # column of p_i; theta_i +1, H_i +2, m_i +3, p_{i+1} +4, theta_{i+1} +5
     hs = 2 + i4
-    for k in range(6):  # HS rows: -d/6 (F_L + 4 F_m + F_R) + p_j - p_i
-        val = -d / 6.0 * (FL_cols.get(k, 0.0) + 4.0 * Fm_cols.get(k, 0.0) + FR_cols.get(k, 0.0))
-        if k == 0:
-            val = val - 1.0
-        if k == 4:
-            val = val + 1.0
-        add(hs, i4 + k, val * np.ones(n))
+    pm_cols, pm_c = midpoint_pressure_partials(d, v)
+    e = _Entries()
+    e.add(0, 0, 1.0)
+    e.add(0, 2, -T0h)
+    e.add(1, 0, fbn_a[0] / P_s)
+    e.add(1, 1, -fbn_b[0])
+    Fm_c = _hs_entries(e, d, v, i4, pm_cols, pm_c)
     om = 1.0 - w
     for k, val in pm_cols.items():  # midpoint rows: (1 - w) FBm + w gL + (gL - FBm) dw
-        add(hs + 1, i4 + k, om * fbm_a / P_s * val)
-    add(hs + 1, i4 + 3, -om * fbm_b)
-    # partials of gL wrt h_L, theta_L, h*_L on each side of the kink h = h*
-    gL_h = np.where(big, Hl / v["hL"] ** 2, th[:-1] / Hl)
-    gL_t = v["hL"] / den
-    gL_H = np.where(big, -1.0 / v["hL"], -th[:-1] * v["hL"] / Hl**2)
-    add(hs + 1, i4 + 0, w * gL_h)
-    add(hs + 1, i4 + 1, w * gL_t)
-    add(hs + 1, i4 + 2, w * gL_H)
-    jump = (gL - fbm) * k_w  # times d(s_i (1 - s_{i+1}))
-    add(hs + 1, i4 + 1, jump * (1.0 - s[1:]) * s_t[:-1])
-    add(hs + 1, i4 + 5, -jump * s[:-1] * s_t[1:])
-    add(hs + 2, i4 + 6, np.ones(n))  # copy rows
-    add(hs + 2, i4 + 2, -np.ones(n))
-    add(hs + 3, i4 + 4, fbn_a[1:] / P_s)  # FBn rows
-    add(hs + 3, i4 + 5, -fbn_b[1:])
+        e.add(hs + 1, i4 + k, om * fbm_a / P_s * val)
+    e.add(hs + 1, i4 + 3, -om * fbm_b)
+    gL_h = _blend_entries(e, v, th, H[:-1], i4, blend, fbm)
+    e.add(hs + 2, i4 + 6, np.ones(n))  # copy rows
+    e.add(hs + 2, i4 + 2, -np.ones(n))
+    e.add(hs + 3, i4 + 4, fbn_a[1:] / P_s)  # FBn rows
+    e.add(hs + 3, i4 + 5, -fbn_b[1:])
     if right_full:
-        add(N - 1, 4 * n, 1.0)
-        add(N - 1, 4 * n + 2, -Tnh)
+        e.add(N - 1, 4 * n, 1.0)
+        e.add(N - 1, 4 * n + 2, -Tnh)
     else:
-        add(N - 1, 4 * n, H[-1] / hn**2)
-        add(N - 1, 4 * n + 1, 1.0)
-        add(N - 1, 4 * n + 2, -1.0 / hn)
-    A = sps.csc_matrix(
-        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(N, N)
-    )
+        e.add(N - 1, 4 * n, H[-1] / hn**2)
+        e.add(N - 1, 4 * n + 1, 1.0)
+        e.add(N - 1, 4 * n + 2, -1.0 / hn)
     b = np.zeros(N)
     b[0] = -T0c
     b[2 : N - 1 : 4] = -d / 6.0 * (-v["FLh"] + 4.0 * Fm_c - v["FRh"])
     b[3 : N - 1 : 4] = om * fbm_a / P_s * pm_c - w * gL_h
     b[N - 1] = -Tnc if right_full else -H[-1] / hn**2
+    l, dc = _load_row(d, v, i4, N, Wlc, Wlh, rt)
+    return CavJacobian(A=e.matrix(N), b=b, l=l, d=dc)
+
+
+def _hs_entries(e: _Entries, d, v: dict, i4, pm_cols: dict, pm_c) -> np.ndarray:
+    """The Hermite-Simpson rows' core entries, -d/6 (F_L + 4 F_m + F_R) + p_j - p_i; returns
+    dF_m/dc (their border column needs it)."""
+    n = d.size
+    Fmh = v["Fmh"]
+    Fm_cols = {k: Fmh * val for k, val in pm_cols.items()}
+    Fm_cols[2] = Fm_cols[2] + v["FmH"]
+    Fm_cols[3] = v["Fmt"]
+    FL_cols = {0: v["FLh"], 1: v["FLt"], 2: v["FLH"]}
+    FR_cols = {4: v["FRh"], 5: v["FRt"], 2: v["FRH"]}
+    for k in range(6):
+        val = -d / 6.0 * (FL_cols.get(k, 0.0) + 4.0 * Fm_cols.get(k, 0.0) + FR_cols.get(k, 0.0))
+        if k == 0:
+            val = val - 1.0
+        if k == 4:
+            val = val + 1.0
+        e.add(2 + i4, i4 + k, val * np.ones(n))
+    return Fmh * (pm_c - 1.0)
+
+
+def _blend_entries(e: _Entries, v: dict, th, Hl, i4, blend, fbm) -> np.ndarray:
+    """The midpoint rows' entries of w g_L and of the blend's weight, (g_L - FBm) dw;
+    returns dg_L/dh_L (the border column needs it)."""
+    w, k_w, s, s_t, gL, big, den = blend
+    # partials of gL wrt h_L, theta_L, h*_L on each side of the kink h = h*
+    gL_h = np.where(big, Hl / v["hL"] ** 2, th[:-1] / Hl)
+    gL_t = v["hL"] / den
+    gL_H = np.where(big, -1.0 / v["hL"], -th[:-1] * v["hL"] / Hl**2)
+    hs = 2 + i4
+    e.add(hs + 1, i4 + 0, w * gL_h)
+    e.add(hs + 1, i4 + 1, w * gL_t)
+    e.add(hs + 1, i4 + 2, w * gL_H)
+    jump = (gL - fbm) * k_w  # times d(s_i (1 - s_{i+1}))
+    e.add(hs + 1, i4 + 1, jump * (1.0 - s[1:]) * s_t[:-1])
+    e.add(hs + 1, i4 + 5, -jump * s[:-1] * s_t[1:])
+    return gL_h
+
+
+def _load_row(d, v: dict, i4, N: int, Wlc: float, Wlh: float, rt: dict):
+    """The load row: l = d(load)/d(p, h*) and d = d(load)/dc (the Hermite loads and the
+    tails)."""
     l = np.zeros(N)
     d2 = d * d / 12.0
     np.add.at(l, i4, 0.5 * d + d2 * v["FLh"])
@@ -324,4 +373,4 @@ def residual_and_jacobian(
     l[2] += Wlh
     l[N - 1] += rt["load_h"]
     dc = float((d2 * (v["FRh"] - v["FLh"])).sum() + Wlc + rt["load_c"])
-    return r, CavJacobian(A=A, b=b, l=l, d=dc)
+    return l, dc
