@@ -16,7 +16,10 @@ per fitted variable around the guess (offsets :data:`GRID_SPAN` in ln value, the
 the logit of 2 nu: the nearest grid point is within 0.23 in ln value of any truth within a
 factor 2 of the guess); the grid's local minima (up to ``max_starts``, best first) start a
 local polish each (scipy.optimize.least_squares, trust-region reflective, exact Jacobian);
-the distinct minima reached are reported with their chi2, and the best is the fit.
+the distinct minima reached are reported with their chi2, and the best is the fit. Where chi2
+is lower at an end of the best's Jacobian intervals than at the best (the polish stopped at a
+jump of chi2, a fold of the Stribeck curve crossing a measured speed), the polish goes on from
+that end (at most ``MAX_ESCAPES`` times).
 
 Intervals: :mod:`softlube.numerics.fit.intervals` (the Jacobian's where its quadratic
 prediction holds, the profile likelihood's otherwise). A correlation |r| > 0.95 is a warning.
@@ -47,14 +50,16 @@ SAME_MINIMUM = 1e-3  # two polished minima closer than this in every fit variabl
 POLISH = {"method": "trf", "ftol": 1e-10, "xtol": 1e-8, "gtol": 1e-10, "max_nfev": 40}
 PROFILE_POLISH = {**POLISH, "max_nfev": 10}  # the other variables at one profile point
 PROFILE_BUDGET = 120  # line evaluations for all the profile intervals of one fit
+MAX_ESCAPES = 3  # re-polishes from a lower Jacobian-interval end (a polish stuck at a jump)
 
 
 class _Objective:
     """Residuals, Jacobian and chi2 of the data against a StribeckModel."""
 
-    def __init__(self, model: StribeckModel, mu, sigma):
-        self.model, self.mu, self.sigma = model, mu, sigma
+    def __init__(self, model: StribeckModel, mu, sigma, weighted: bool):
+        self.model, self.mu, self.sigma, self.weighted = model, mu, sigma, weighted
         self.failures = {}
+        self._chi2 = {}  # u -> chi2 (the interval checks revisit the escape's points)
 
     def residuals(self, u):
         ev = self.model.evaluate(u, jacobian=False)
@@ -65,8 +70,25 @@ class _Objective:
         return self.model.evaluate(u).jacobian / self.sigma[:, None]
 
     def chi2(self, u) -> float:
+        key = tuple(float(v) for v in u)
+        if key not in self._chi2:
+            r = self.residuals(u)
+            self._chi2[key] = float(r @ r) if np.all(np.isfinite(r)) else math.inf
+        return self._chi2[key]
+
+    def jacobian_ends(self, u):
+        """The ends u* +- q C e_j/sqrt(C_jj) of the Jacobian intervals at u (the points the
+        interval check evaluates) and the covariance C there."""
+        J = self.jacobian(u)
         r = self.residuals(u)
-        return float(r @ r) if np.all(np.isfinite(r)) else math.inf
+        dof = r.size - u.size
+        scale = 1.0 if self.weighted else float(r @ r) / dof
+        cov = intervals.covariance(J, scale)
+        if not np.all(np.isfinite(cov)):
+            return [], cov
+        q = intervals.quantile(self.weighted, dof)
+        ends = [u + t * cov[:, j] / math.sqrt(cov[j, j]) for j in range(u.size) for t in (-q, q)]
+        return ends, cov
 
 
 def _span(name: str) -> float:
@@ -188,7 +210,7 @@ def fit(
     names, values = data.names, data.values
     sigma = data.mu_err if data.weighted else np.ones(data.mu.size)
     line = StribeckModel(data.speeds, values, names, model=model, tol=tol, settings=settings)
-    obj = _Objective(line, data.mu, sigma)
+    obj = _Objective(line, data.mu, sigma, data.weighted)
     u0 = np.array([to_variable(n, values[n]) for n in names])
     points, shape = _grid(names, u0, grid)
     chi2_grid = [obj.chi2(u) for u in points]
@@ -200,8 +222,18 @@ def fit(
             stage="fit: global stage",
         )
     results = [_polish(obj, points[i]) for i in starts]
-    minima = _distinct(results, names)
     best = min(results, key=lambda r: r.cost)
+    for _ in range(MAX_ESCAPES):  # a polish stopped at a jump of chi2: go on from below it
+        ends, _ = obj.jacobian_ends(best.x)
+        lower = min(ends, key=obj.chi2, default=None)
+        if lower is None or not obj.chi2(lower) < 2 * best.cost:
+            break
+        res = _polish(obj, lower)
+        results.append(res)
+        if not res.cost < best.cost:
+            break
+        best = res
+    minima = _distinct(results, names)
     u = best.x
     ev = line.evaluate(u)
     if ev.failures:

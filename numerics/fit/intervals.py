@@ -15,7 +15,9 @@ s^2 q^2. Otherwise each end is the root of the profile likelihood
     P_j(t) - chi2(u*) = s^2 q^2,
 
 found by the secant method from the Jacobian end, the other variables polished at each t
-(for one fitted variable, P_j is chi2 itself). An end the profile does not reach within
+(for one fitted variable, P_j is chi2 itself). Where chi2 is lower at a Jacobian end than at
+u* (u* is no minimum: the polish stopped at a jump of chi2), no profile is computed and the
+kind says so. An end the profile does not reach within
 ``PROFILE_REACH`` q is unbounded (None). ``profile_at`` may raise :class:`ProfileBudget`
 when the fit's budget for profiles is spent: the end is then None too and the interval's
 kind says "profile (budget spent)".
@@ -64,6 +66,8 @@ def interval(j: int, u_opt, cov, q: float, scale: float, chi2_opt: float, chi2_a
     lin = (u_opt[j] - q * sd, u_opt[j] + q * sd)
     if all(abs(r - 1.0) <= TRUST for r in ratios):
         return lin[0], lin[1], "jacobian", ratios
+    if any(r < 0 for r in ratios):  # not a minimum: no likelihood interval around it
+        return lin[0], lin[1], "jacobian (not at a minimum)", ratios
     ends, kind = [], "profile"
     for sign, r in zip((-1.0, 1.0), ratios, strict=True):
         try:

@@ -16,7 +16,8 @@ class FittedValue:
     variable); ``ci95`` the 95% interval, from the Jacobian at the optimum in the fit
     variable (ln value; the phase itself; the logit of 2 nu) mapped back, or from the
     profile likelihood where the Jacobian interval is not trusted (``interval`` says which:
-    "jacobian", "profile", or "profile (budget spent)" with the unreached ends None;
+    "jacobian", "profile", "profile (budget spent)" with the unreached ends None, or
+    "jacobian (not at a minimum)" where chi2 is lower at a Jacobian end than at the optimum;
     ``quadratic_ratio`` is the measured Delta chi2 at the Jacobian interval's ends over the
     quadratic prediction, low end and high end, 1 for a linear model)."""
 
