@@ -28,6 +28,7 @@ ROOT = Path(softlube.__file__).resolve().parent
 
 #: (module path relative to the package root, function name) -> why it is still long
 LONG_FUNCTIONS = {
+    ("numerics/fit/fitting.py", "fit"): "84 lines after the profile-likelihood budget: split next",
 }
 
 #: module path relative to the package root -> why it is still long
