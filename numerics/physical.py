@@ -311,7 +311,8 @@ class DimensionalResult:
     """A solution in SI units.
 
     friction_coefficient mu = (ell/2R) * (mu 2R/ell); friction_force = mu L [N/m];
-    min_film_thickness = min h, central_film_thickness = h(x = 0), flux_film_thickness = h*
+    min_film_thickness = min h, central_film_thickness = h(x = 0) (Solution.film_at: sixth
+    order between the nodes), flux_film_thickness = h*
     (the film height where p' = 0) [m]; penetration_depth c [m] (negative: the cylinder
     floats above the undeformed coating); contact_half_length ell [m] (the smooth dry
     contact's); peak_pressure = max p [Pa]."""
@@ -340,14 +341,14 @@ class DimensionalResult:
 
 def dimensional(solution, scales: Scales) -> DimensionalResult:
     """SI outputs of a dimensionless ``Solution`` (x, p, h, c, h_star, mu) at ``scales``."""
-    x, p, h = np.asarray(solution.x), np.asarray(solution.p), np.asarray(solution.h)
+    p, h = np.asarray(solution.p), np.asarray(solution.h)
     return dimensional_from_scalars(
         {
             "mu": solution.mu,
             "c": solution.c,
             "h_star": solution.h_star,
             "h_min": float(h.min()),
-            "h_center": float(np.interp(0.0, x, h)),
+            "h_center": solution.film_at(0.0),
             "p_max": float(p.max()),
         },
         scales,

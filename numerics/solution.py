@@ -108,6 +108,21 @@ class Solution:
                 stage=f"{self.model} result",
             )
 
+    def film_at(self, x0: float) -> float:
+        """h(x0): the film height between the nodes, by the degree-5 polynomial through the
+        six nodes nearest x0 (sixth order in the spacing). Linear interpolation is second
+        order and the pattern's curvature (beta/2) k^2 makes it coarse: h(0) at the paper's
+        profile case was 1.1e-3 off at tol 1e-6 (this: 6.7e-9)."""
+        x, h = np.asarray(self.x, dtype=float), np.asarray(self.h, dtype=float)
+        m = min(6, x.size)
+        lo = min(max(int(np.searchsorted(x, x0)) - m // 2, 0), x.size - m)
+        xs, hs = x[lo : lo + m], h[lo : lo + m]
+        value = 0.0
+        for k in range(m):
+            others = np.delete(xs, k)
+            value += hs[k] * float(np.prod((x0 - others) / (xs[k] - others)))
+        return value
+
     def cumulative_drag(self) -> tuple[np.ndarray, np.ndarray | None]:
         """(x, D(x)): the drag accumulated on the cylinder from -inf to x,
 

@@ -13,6 +13,7 @@ cost of its cases was known. ``pytest --runslow --runsweep`` runs all 126 cases,
 
 import numpy as np
 import pytest
+from flux_check import flux_defect
 
 from softlube import numerics as n
 from softlube.numerics.reference_problems import BOX_GRID
@@ -45,9 +46,11 @@ def _id(p):
 
 
 def _check(params):
+    # solve() raises unless its estimate is <= tol/2, the load is imposed and h > 0 kept:
+    # what is measured is the discrete solution between the nodes, where nothing imposes
+    # the flux law (measured 9e-9 .. 3.3e-6 on the 7-point subset at tol 1e-8)
     s = n.solve(params, tol=1e-8)
-    assert s.error_estimate <= 0.5e-8
-    assert abs(s.load - 4 / 3) < 1e-10 and np.all(s.h > 0)
+    assert flux_defect(s) < 1e-4
 
 
 def test_subset_covers_every_level():

@@ -146,6 +146,25 @@ def test_homogenised_estimate_bounds_error(case):
     assert h.load == pytest.approx(4.0 / 3.0, abs=1e-9)
 
 
+def test_rigid_estimate_on_its_own_has_the_orders_of_its_neglected_terms():
+    """Smooth: SAFETY times the O(t^2) terms, t = Lambda0^2 = (1/36)(48/L0)^(10/7) lam^(-6/7),
+    so its log-slope in lam is -12/7; a short pattern (ahat <= 1/4) adds (8/7) eps^2,
+    eps = beta/(2|c|), which quadruples when beta doubles and dominates at large lam."""
+    e = [rigid.rigid_error(n.Params(lam, 0.1, 0.0)) for lam in (1e6, 1e7)]
+    assert math.log10(e[1] / e[0]) == pytest.approx(-12 / 7, abs=2e-3)
+    p1, p2 = n.Params(1e6, 0.02, 0.5), n.Params(1e6, 0.02, 1.0)
+    pattern = [rigid.rigid_error(p) - e[0] for p in (p1, p2)]
+    assert pattern[1] / pattern[0] == pytest.approx(4.0, rel=1e-2)
+
+
+def test_dry_estimate_on_its_own_decays_as_lam_to_the_third():
+    """max(2 sqrt(2/27) lam^(1/2), lam^(1/3)): the two cross at lam = 38.4, so on the model's
+    range lam <= 0.3 the estimate is lam^(1/3) (the h* and mu term) throughout."""
+    lams = (1e-4, 1e-3, 0.1, 0.3)
+    e = [dry_model.dry_error(n.Params(lam, 0.1, 0.0)) for lam in lams]
+    assert e == pytest.approx([lam ** (1 / 3) for lam in lams], rel=1e-14)
+
+
 def test_homogenised_estimate_is_second_order_in_alpha():
     """The estimate on its own: E = O(alpha^2) (k^-2 times alpha-free local terms), so halving
     alpha quarters it, whatever the solution's other errors."""

@@ -1,7 +1,8 @@
 """softlube.verification: the records, the shared fits, the quick group (each record passed),
 the ``softlube verify`` command and check_solver against the shipped reference table.
 
-The full group runs behind --runslow (test_verification_full.py)."""
+Every check runs, passes and has its expected value and tolerance pinned in
+tests/test_verification_pins.py (the two slowest behind --runslow)."""
 
 import json
 import math
@@ -105,15 +106,8 @@ def test_quick_group_is_registered():
     assert set(QUICK) < set(checks_of("full"))
 
 
-@pytest.mark.parametrize("name", QUICK)
-def test_quick_check_passes(name):
-    rec = checks_of("quick")[name]()
-    assert rec.name == name
-    assert rec.passed, (
-        f"{name}: expected {rec.expected_value}, measured {rec.measured}, "
-        f"tolerance {rec.tolerance} ({rec.why})"
-    )
-    json.dumps(rec.to_dict(), allow_nan=False)
+# every check of the quick and the full group runs (and is pinned) in
+# tests/test_verification_pins.py
 
 
 # ----------------------------------------------------------------------------- command line

@@ -47,11 +47,11 @@ def solve_point(
 
 def profile_scalars(sol) -> dict:
     """Scalars of the profile kept with each record (the arrays are not stored): h_min =
-    min h, h_center = h(0) (interpolated), p_max = max p, at the solution's nodes."""
-    x, h, p = np.asarray(sol.x), np.asarray(sol.h), np.asarray(sol.p)
+    min h, h_center = h(0) (:meth:`Solution.film_at`), p_max = max p, at the solution's nodes."""
+    h, p = np.asarray(sol.h), np.asarray(sol.p)
     return {
         "h_min": float(h.min()),
-        "h_center": float(np.interp(0.0, x, h)),
+        "h_center": sol.film_at(0.0),
         "p_max": float(p.max()),
     }
 

@@ -64,7 +64,7 @@ def claim1() -> CheckRecord:
         claim="mu depends only weakly on alpha for alpha << 1",
         expected="mu(alpha) -> an alpha-independent limit (the homogenised mu) as alpha -> 0",
         expected_value=None,
-        measured=sl.measured,
+        measured=max(changes.values(), default=math.nan),
         tolerance=None,
         verdict="confirmed" if weak_everywhere and ts.passed and hl.passed else "refined",
         why=(
@@ -271,32 +271,73 @@ def erratum_nlf() -> CheckRecord:
     )
 
 
+def _first_order_pressures():
+    """((P1, L0) with the factor 3 H0^2 P0 P0', (P1, L0) with the paper's 3 H0 P0 P0'): P1 a
+    numpy function of X from the exact rational P1 of the O(Lambda) fixed-gap equation
+    H0^3 P1' + f P0 P0' = 6 (P0 - S1), H0 = 1 + X^2, P0 = -2X/H0^2 (softlube's sliding
+    direction), S1 fixed by int P1' = 0; L0 = int P1 dX exactly (3 pi/8 and 15 pi/32)."""
+    import sympy as sp
+
+    from ...asymptotics._rational import X, cumulative, integral_R
+
+    a = 1 + X**2
+    P0 = -2 * X / a**2
+    dP0 = sp.diff(P0, X)
+    S1 = sp.Symbol("S1")
+    out = []
+    for f in (3 * a**2, 3 * a):
+        dP1 = sp.cancel((6 * (P0 - S1) - f * P0 * dP0) / a**3)
+        s1 = sp.solve(integral_R(dP1), S1)[0]
+        P1 = cumulative(sp.cancel(dP1.subs(S1, s1)))
+        out.append((sp.lambdify(X, P1, "numpy"), integral_R(P1)))
+    return tuple(out)
+
+
 @check("erratum_H0_factor", "full")
 def erratum_h0() -> CheckRecord:
     """Erratum: the paper's O(Lambda) equation has 3 H0 P0 P0' where 3 H0^2 P0 P0' belongs."""
-    d, lift = _rec("smooth_D0"), _rec("smooth_L0")
-    bd = d.evidence.get("blind_fit_0_2_4_6", {})
-    bl = lift.evidence.get("blind_fit_0_2_4_6", {})
-    dl2 = d.evidence.get("derived_Lambda2")
-    ll2 = lift.evidence.get("derived_Lambda2")
+    import numpy as np
+
+    from ..solves import solution
+
+    s = solution(1e8, 0.1, 0.0)  # Lambda = 8.8e-4: the O(Lambda) remainder well below the gap
+    C = -s.c
+    X = s.x / C**0.5
+    P = 6 * C**1.5 * s.p / s.params.lam
+    Lam = s.params.lam / (6 * C**2.5)
+    m = np.abs(X) < 5
+    Xm = X[m]
+    measured_P1 = (P[m] - (-2 * Xm / (1 + Xm**2) ** 2)) / Lam  # P1 + O(Lambda)
+    (corrected, L0), (paper, L0_paper) = _first_order_pressures()
+    dev = float(np.max(np.abs(measured_P1 - corrected(Xm))))
+    dev_paper = float(np.max(np.abs(measured_P1 - paper(Xm))))
+    lift = _rec("smooth_L0")
+    tol = 10 * Lam  # (P - P0)/Lambda = P1 + Lambda P2 + ..., |P2| < 10 on |X| < 5
     return CheckRecord(
         name="erratum_H0_factor",
         claim="paper: O(Lambda) equation with 3 H0 P0 P0'",
-        expected="3 H0^2 P0 P0' (derived symbolically)",
-        expected_value=dl2,
-        measured=bd.get("coef", [None, None])[1],
-        tolerance=None,
-        verdict="not reached",
+        expected="3 H0^2 P0 P0' (the expansion of H^3 P'): P1 of the corrected equation",
+        expected_value=0.0,
+        measured=dev,
+        tolerance=tol,
+        verdict="confirmed" if dev <= tol < dev_paper / 10 else "not reached",
         why=(
-            "not reached as a numerical verdict: the factor multiplies the even part of P1, which "
-            "does not enter L0 (X x even integrates to 0) and enters the forces first at "
-            "O(Lambda^2). The blind Lambda^2 coefficients of the full numerics (fit 0,2,4,6) are "
-            f"{bd.get('coef', [0, 0])[1]:.4f} (drag) and {bl.get('coef', [0, 0])[1]:.4f} (lift) against "
-            f"the corrected-equation values {dl2:.4f}, {ll2:.4f}; the paper-factor values are not "
-            "computed (the asymptotics package derives only the corrected hierarchy)"
+            f"confirmed: at lam = 1e8 (Lambda = {Lam:.2e}) the full numerics' first-order "
+            f"pressure (P - P0)/Lambda is within {dev:.2e} of the corrected equation's P1 on "
+            f"|X| < 5 and {dev_paper:.3f} from the paper factor's P1; tolerance 10 Lambda bounds "
+            f"the O(Lambda) remainder. The factor shows in the lift too: L0 = int P1 = {L0} "
+            f"= {float(L0):.5f} with the corrected factor, {L0_paper} = {float(L0_paper):.5f} "
+            f"with the paper's; smooth_L0 measures {lift.measured:.5f}"
         ),
-        passed=d.passed and lift.passed,
-        evidence=_cite("smooth_D0", "smooth_L0"),
+        passed=dev <= tol and dev_paper > 10 * tol,
+        evidence={
+            "Lambda": Lam,
+            "max_dev_corrected": dev,
+            "max_dev_paper": dev_paper,
+            "L0_corrected": str(L0),
+            "L0_paper_factor": str(L0_paper),
+            **_cite("smooth_L0"),
+        },
     )
 
 
