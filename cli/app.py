@@ -38,6 +38,7 @@ from collections.abc import Callable
 from typing import NamedTuple
 
 from . import bench as cli_bench
+from . import constants as cli_constants
 from . import dry as cli_dry
 from . import figures as cli_figures
 from . import fit as cli_fit
@@ -114,15 +115,13 @@ COMMANDS: tuple[Command, ...] = (
         cli_solve.DESCRIPTION,
         *cli_physical.with_physical(cli_solve.add_arguments, cli_solve.run),
     ),
-    Command(
-        "dry", cli_dry.DRY_HELP, cli_dry.DRY_DESCRIPTION, cli_dry.dry_arguments, cli_dry.dry_run
-    ),
+    Command("dry", cli_dry.HELP, cli_dry.DESCRIPTION, cli_dry.add_arguments, cli_dry.run),
     Command(
         "constants",
-        "exact asymptotic constants (cached on disk)",
-        cli_dry.CONSTANTS_DESCRIPTION,
-        cli_dry.constants_arguments,
-        cli_dry.constants_run,
+        cli_constants.HELP,
+        cli_constants.DESCRIPTION,
+        cli_constants.add_arguments,
+        cli_constants.run,
     ),
     Command("sweep", cli_sweep.HELP, cli_sweep.DESCRIPTION, cli_sweep.add_arguments, cli_sweep.run),
     Command(

@@ -97,48 +97,11 @@ def with_physical(add_solve_arguments, run_solve):
     def add(ap):
         add_solve_arguments(ap)
         add_arguments(ap)
-        # lam, alpha, beta unset unless given: --physical computes them and refuses them
-        ap.set_defaults(**{k: None for k in _COMPUTED})
-        for action in ap._actions:
-            if action.dest in _COMPUTED:
-                action.help += f" (default: {_solve_defaults()[action.dest]:g})"
 
     def dispatch(a):
-        if a.physical:
-            return run(a)
-        for k, v in _solve_defaults().items():
-            if getattr(a, k) is None:
-                setattr(a, k, v)
-        return run_solve(a)
+        return run(a) if a.physical else run_solve(a)
 
     return add, dispatch
-
-
-#: solve options that --physical computes from the SI inputs, so refuses when given
-_COMPUTED = ("lam", "alpha", "beta")
-
-
-def _solve_defaults() -> dict:
-    from .solve import DEFAULTS
-
-    return {k: DEFAULTS[k] for k in _COMPUTED}
-
-
-def _refuse_ignored(a) -> None:
-    """ValueError (exit 2) naming a flag --physical would ignore: --lam, --alpha, --beta
-    (computed from the SI inputs), --store without --speeds, --p-cav with --speeds or
-    without --model cavitation."""
-    for k in _COMPUTED:
-        if getattr(a, k, None) is not None:
-            raise ValueError(
-                f"--{k} cannot be used with --physical: it is computed from the SI inputs"
-            )
-    if a.speeds is None and a.store is not None:
-        raise ValueError("--store applies with --speeds only")
-    if a.speeds is not None and a.p_cav != 0.0:
-        raise ValueError("--p-cav cannot be used with --speeds (the sweep solves at p_cav = 0)")
-    if a.p_cav != 0.0 and a.model != "cavitation":
-        raise ValueError(f"--p-cav applies to --model cavitation only, got --model {a.model}")
 
 
 def _contact(a, speed):
@@ -166,7 +129,6 @@ def run(a) -> int:
     from .solve import fill_defaults
     from .sweep import parse_spec
 
-    _refuse_ignored(a)
     fill_defaults(a, ("phase", "tol", "method"))  # lam, alpha, beta come from the contact
     if a.speeds is None:
         return _run_one(a, _contact(a, a.si_speed))
@@ -225,8 +187,6 @@ def _run_stribeck(a, contacts) -> int:
     from ..numerics.sweeps.sweep import sweep
 
     plot = plot_target(a)
-    if getattr(a, "profile", None):
-        raise ValueError("--profile is for one speed (--speed), not --speeds")
     issues = sorted({m for c in contacts for m in _issues(c)})
     for m in issues:
         print(f"softlube: warning: {m}", file=sys.stderr)

@@ -54,13 +54,41 @@ def _solve_dimensionless(a) -> None:
 
 
 def _solve_physical(a) -> None:
-    # --lam, --alpha, --beta, --store without --speeds, --p-cav and --profile with --speeds:
-    # cli.physical refuses them where it reads the options (_refuse_ignored, _run_stribeck)
-    if _given(a, "speeds") and _given(a, "si_speed"):
-        raise ValueError("give --speed (one speed) or --speeds (several), not both")
+    for dest, instead in (
+        ("lam", "--speed"),
+        ("alpha", "--wavelength"),
+        ("beta", "--amplitude"),
+    ):
+        if _given(a, dest):
+            raise ValueError(
+                f"--{dest} would be ignored with --physical (it is computed from the SI "
+                f"quantities; give {instead} instead)"
+            )
+    if _given(a, "speeds"):
+        if _given(a, "si_speed"):
+            raise ValueError("give --speed (one speed) or --speeds (several), not both")
+        if _given(a, "profile"):
+            raise ValueError(
+                "--profile writes one solution's profile; with --speeds there are several "
+                "(use --speed for one speed)"
+            )
+        if _p_cav_given(a):
+            raise ValueError("--p-cav cannot be used with --speeds (the sweep solves at p_cav = 0)")
+    elif _given(a, "store"):
+        raise ValueError("--store keeps the results of --speeds; without --speeds it is unused")
+
+
+def _p_cav_given(a) -> bool:
+    return getattr(a, "p_cav", None) not in (None, 0.0)
+
+
+def _p_cav_needs_cavitation(a) -> None:
+    if _p_cav_given(a) and a.model != "cavitation":
+        raise ValueError(f"--p-cav applies to --model cavitation only, got --model {a.model}")
 
 
 def _solve(a) -> None:
+    _p_cav_needs_cavitation(a)
     if getattr(a, "physical", False):
         _solve_physical(a)
     else:

@@ -201,7 +201,8 @@ def test_homogenised_error_is_second_order_in_alpha():
 def test_homogenised_says_when_it_is_useless():
     """lam = 0.05, alpha = 0.1, beta = 1: the full model's crests nearly touch (the mean gap
     comes within 3% of beta/2); the averaged model still has a solution, but its estimate
-    exceeds 1 (measured 3.6; the true error in c is 0.31) so auto can never pick it."""
+    exceeds 1 (measured 146 with the crest clearance; the true error in c is 0.31) so auto can
+    never pick it."""
     params = n.Params(0.05, 0.1, 1.0)
     h = n.solve(params, tol=1e-6, model="homogenised")
     assert h.error_estimate > 1.0
