@@ -3,7 +3,7 @@
     nice python benchmarks/estimate_ratio.py [--tol 1e-2 1e-3 1e-4 1e-6 1e-8] [--out FILE.json]
 
 The true error is the largest relative error over (c, h*, mu) against the same scene solved
-at tol 1e-11 (its own estimate below 1e-11). Scenes: the seven of
+at tol 1e-11 (its own estimate below 1e-11; 1e-10 where 1e-11 needs more than max_nodes). Scenes: the seven of
 ``reference_problems.PANEL``, the issue's (lam, alpha, beta) = (8, 0.03, 10) and two short
 strong patterns (5, 0.05, 4), (20, 0.02, 10). At tight tol the estimate tracks the error
 (the mesh error dominates and Richardson sees it); at loose tol the solver's first meshes
@@ -35,7 +35,10 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     rows, by_tol = [], {t: [] for t in a.tol}
     for name, p in SCENES.items():
-        ref = n.solve(p, tol=1e-11)
+        try:
+            ref = n.solve(p, tol=1e-11)
+        except n.ConvergenceError:  # (20, 0.02, 10) needs more than max_nodes at 1e-11
+            ref = n.solve(p, tol=1e-10)
         for tol in a.tol:
             s = n.solve(p, tol=tol)
             true = max_relative_error(ref, s)

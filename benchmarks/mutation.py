@@ -5,6 +5,7 @@ test catches each.
     python benchmarks/mutation.py --check              # only: does each mutant's text match?
     python benchmarks/mutation.py --only far_b6 x_hat  # a few mutants by id
     python benchmarks/mutation.py --out results/mutation.json
+    nice python benchmarks/mutation.py --set new      # issue 23's mutants only
 
 Each mutant is (id, file, exact old text, new text, test subset, what it models). The old
 text must occur exactly once in the file; a mutant whose text no longer matches (the code
@@ -404,6 +405,147 @@ MUTANTS = [
 ]
 
 
+# -- issue 23: 48 new mutants (none of the list above), each against the default pytest ---------
+PHYS = ["tests/test_physical_outputs.py", "tests/test_physical.py"]
+KEYS = ["tests/test_sweep_keys.py", "tests/test_sweep.py"]
+REDUCED = ["tests/test_reduced_models.py"]
+JAC = ["tests/test_jacobians.py", "tests/test_discretisation.py"]
+DRY = ["tests/test_dry_precision.py", "tests/test_extreme_inputs.py", "tests/test_dry_contact.py"]
+PINS = "tests/test_verification_pins.py::test_check_passes_and_matches_its_pins"
+NEW_MUTANTS = [
+    # -- units and scales of the SI outputs (numerics/physical.py) ---------------------------
+    ("si_depth", "numerics/physical.py", "ell * ell / (2.0 * self.radius),",
+     "ell * ell / (1.0 * self.radius),", PHYS, "depth scale ell^2/(2R) -> ell^2/R"),
+    ("si_pressure", "numerics/physical.py", "0.75 * self.load / ell, (",
+     "1.5 * self.load / ell, (", PHYS, "pressure scale 3L/(4 ell) -> 3L/(2 ell)"),
+    ("si_mu", "numerics/physical.py", "scales.half_length / (2.0 * scales.radius)",
+     "scales.half_length / (1.0 * scales.radius)", PHYS, "friction coefficient (ell/2R) mu -> (ell/R) mu"),
+    ("si_flux", "numerics/physical.py", 'flux_film_thickness=float(d["h_star"]) * scales.depth,',
+     'flux_film_thickness=float(d["h_star"]) * 2.0 * scales.depth,', PHYS, "flux film thickness x2"),
+    ("si_depth_c", "numerics/physical.py", 'penetration_depth=float(d["c"]) * scales.depth,',
+     'penetration_depth=float(d["c"]) * 2.0 * scales.depth,', PHYS, "penetration depth x2"),
+    ("si_center_key", "numerics/physical.py", 'central_film_thickness=float(d["h_center"])',
+     'central_film_thickness=float(d["h_min"])', PHYS, "central film thickness from the wrong key"),
+    ("si_lam", "numerics/physical.py", "32.0 * self.viscosity * self.speed",
+     "16.0 * self.viscosity * self.speed", PHYS, "lam = 32 eta v R^2/(L ell^2): 32 -> 16"),
+    ("si_beta", "numerics/physical.py", "2.0 * (self.radius / ell) * (2.0 * self.amplitude / ell)",
+     "2.0 * (self.radius / ell) * (self.amplitude / ell)", PHYS, "beta from the amplitude b/2 taken as b"),
+    ("film_at_linear", "numerics/solution.py", "m = min(6, x.size)", "m = min(2, x.size)", PHYS,
+     "h(0) by linear interpolation again"),
+    # -- sweep-store keys and records (numerics/sweeps) ----------------------------------------
+    ("key_no_phase", "numerics/sweeps/store.py", 'for k in ("lam", "alpha", "beta", "phase")}',
+     'for k in ("lam", "alpha", "beta")}', KEYS, "key drops the phase"),
+    ("key_no_tol", "numerics/sweeps/store.py", '        "tol": tol,\n', "", KEYS, "key drops tol"),
+    ("key_no_settings", "numerics/sweeps/store.py", '"solver_settings": settings_digest(settings),',
+     '"solver_settings": "default",', KEYS, "key ignores the solver settings"),
+    ("record_size", "numerics/sweeps/store.py", "st.st_size > MAX_RECORD_BYTES",
+     "st.st_size > 100", KEYS, "every record read as too large (recomputed)"),
+    ("retry_logic", "numerics/sweeps/sweep.py", 'rec["status"] == "ok" or not retry_failed',
+     'rec["status"] == "ok" and not retry_failed', KEYS, "failed records retried without asking"),
+    ("line_direction", "numerics/sweeps/sweep.py", 'reverse = along == "lam"',
+     'reverse = along != "lam"', KEYS, "lines run slow to fast"),
+    ("coarsen_last", "numerics/sweeps/point.py", "if k[-1] != sol.x.size - 1:",
+     "if k[-1] != sol.x.size - 2:", KEYS, "coarsened start drops the last node (index)"),
+    ("constants_key", "asymptotics/constants.py",
+     "return f\"{_source_hash()}-{'none' if ahat is None else repr(ahat)}\"",
+     'return f"{_source_hash()}"', ["tests/test_constants_cache.py"], "cache key drops ahat"),
+    # -- reduced models' estimates and constants -----------------------------------------------
+    ("hom_safety", "numerics/models/homogenised.py", "SAFETY = 2.0", "SAFETY = 1.0", REDUCED,
+     "homogenised estimate without its factor 2"),
+    ("hom_clearance", "numerics/models/homogenised.py", "km = params.k * (b - a)",
+     "km = params.k * np.sqrt(b * b - a * a)", REDUCED, "homogenised estimate at sqrt(b^2-a^2) again"),
+    ("hom_richardson", "numerics/reduced/homogenised.py", "_scalars(coarse, res.z)) / 15.0",
+     "_scalars(coarse, res.z)) / 150.0", REDUCED, "homogenised Richardson factor 15 -> 150"),
+    ("rigid_safety", "numerics/reduced/rigid.py", "SAFETY = 2.0", "SAFETY = 4.0", REDUCED,
+     "rigid estimate doubled"),
+    ("rigid_pattern", "numerics/reduced/rigid.py", "PATTERN_C_EPS2 = 8.0 / 7.0",
+     "PATTERN_C_EPS2 = 4.0 / 7.0", REDUCED, "rigid pattern term halved"),
+    ("rigid_C1", "numerics/reduced/rigid.py", "C1 = 2.0 * L2 / (7.0 * L0)",
+     "C1 = 2.0 * L2 / (5.0 * L0)", REDUCED, "rigid C1 coefficient"),
+    ("rigid_ahat_short", "numerics/reduced/rigid.py", "AHAT_SHORT = 0.25", "AHAT_SHORT = 2.5",
+     REDUCED, "rigid short-wave pattern term used for long waves"),
+    ("dry_mu", "numerics/reduced/dry.py", "MU_PREFACTOR = 0.75 * (", "MU_PREFACTOR = 0.7 * (",
+     REDUCED, "dry mu prefactor 3/4 -> 0.7"),
+    ("dry_exponent", "numerics/reduced/dry.py", "lam ** (1.0 / 3.0)))", "lam ** (1.0 / 2.0)))",
+     REDUCED, "dry estimate lam^(1/3) -> lam^(1/2)"),
+    ("auto_margin", "numerics/reduced/auto.py", "MARGIN = 0.5", "MARGIN = 1.0", REDUCED,
+     "auto accepts estimate <= tol again"),
+    # -- far field, homogenised averages, the Jacobians' small entries ------------------------
+    ("far_a9", "numerics/models/far_field.py", "6 * b2 * c - 3 * H * b2) / 36.0",
+     "6 * b2 * c - 3 * H * b2) / 30.0", JAC, "pressure series a9 coefficient"),
+    ("far_dadh9", "numerics/models/far_field.py", "9: lam * (24 * c * c + 3 * b2) / 36.0}",
+     "9: lam * (24 * c * c - 3 * b2) / 36.0}", JAC, "d a9/dh* sign of the b^2 term"),
+    ("far_dadh7", "numerics/models/far_field.py", "7: 3 * lam * 8 * c / 56.0,",
+     "7: 3 * lam * 8 * c / 28.0,", JAC, "d a7/dh* factor 2"),
+    ("hom_A4", "numerics/models/homogenised.py", "A4 = (2 * b**3 + 3 * a * a * b)",
+     "A4 = (2 * b**3 + 2 * a * a * b)", JAC, "period average <h^-4> (Jacobian only)"),
+    ("hom_dFdH", "numerics/models/homogenised.py", "2 * A3), -lam * A3", "2 * A3), -lam * A2",
+     JAC, "homogenised dF/dh* (Jacobian only)"),
+    ("kern_load_H", "numerics/discretisation/kernels.py", "l[k + 1] = 0.0 + d2 * (FHL - FHR)",
+     "l[k + 1] = 0.0 + d2 * (FHL + FHR)", JAC, "compiled load row dQ/dh* (a small entry)"),
+    ("kern_load_c", "numerics/discretisation/kernels.py", "qc[i] = d2 * (-FhL + FhR)",
+     "qc[i] = d2 * (FhL + FhR)", JAC, "compiled load row dQ/dc"),
+    ("cav_mid_H", "numerics/discretisation/cavitation_rows.py",
+     '2: d * (v["FLH"] - v["FRH"]) / 8.0,', '2: d * (v["FLH"] + v["FRH"]) / 8.0,',
+     ["tests/test_cavitation_jacobian.py"], "cavitation midpoint dp/dh* (Jacobian)"),
+    ("cav_mid_theta", "numerics/discretisation/cavitation_rows.py", '1: d * v["FLt"] / 8.0,',
+     '1: d * v["FLt"] / 4.0,', ["tests/test_cavitation_jacobian.py"], "cavitation midpoint dp/dtheta"),
+    # -- dry contact and the phase --------------------------------------------------------------
+    ("dry_cubic", "numerics/reduced/dry_contact.py", "cubic = w * (3.0 * s * s + w * w) / 12.0",
+     "cubic = w * (3.0 * s * s + w * w) / 12.5", DRY, "patch integral's cubic term"),
+    ("dry_polish", "numerics/reduced/dry_contact.py", "    for _ in range(2):\n",
+     "    for _ in range(0):\n", DRY, "dry contact without the Newton polish (precision)"),
+    ("dry_memory", "numerics/reduced/dry_contact.py", "_MAX_EXTREMA = 2_000_000",
+     "_MAX_EXTREMA = 20_000_000", DRY, "memory bound 10x looser"),
+    ("phase_centre", "numerics/params.py", "        if r > mpmath.pi:\n",
+     "        if r > 2 * mpmath.pi:\n", DRY, "phase reduced to [0, 2 pi) not [-pi, pi]"),
+    ("alpha_min", "numerics/params.py", "ALPHA_MIN = math.pi / sys.float_info.max",
+     "ALPHA_MIN = 0.0", DRY, "denormal alpha accepted"),
+    ("rigid_overflow", "numerics/reduced/rigid.py", "    if lam < 1e150:\n", "    if True:\n",
+     ["tests/test_extreme_inputs.py"], "rigid gap by lam^2 at every lam (overflows at 1e300)"),
+    # -- verification tolerances and expected values ---------------------------------------------
+    ("pin_parity_tol", "verification/checks/parity.py", "tol = TOL_A + TOL_B",
+     "tol = 10 * (TOL_A + TOL_B)", [f"{PINS}[parity_exact]"], "parity_exact tolerance 10x"),
+    ("pin_semi_tol", "verification/checks/friction.py", "tol = 3 * (0.012 + 0.003)",
+     "tol = 30 * (0.012 + 0.003)", [f"{PINS}[large_lam_semi_analytic]"], "semi-analytic tolerance 10x"),
+    ("pin_order", "verification/checks/mesh_order.py",
+     '        expected="4",\n        expected_value=4.0,\n        measured=worst[0],',
+     '        expected="4",\n        expected_value=3.8,\n        measured=worst[0],',
+     [f"{PINS}[mesh_order_newton]"], "mesh order of newton expected 4 -> 3.8"),
+    ("pin_erratum", "verification/checks/claims.py",
+     "tol = 10 * Lam  # (P - P0)/Lambda", "tol = 100 * Lam  # (P - P0)/Lambda",
+     [f"{PINS}[erratum_H0_factor]"], "erratum_H0_factor tolerance 10x"),
+    ("pin_small_lam", "verification/checks/exponents.py", "        expected_value=0.5,\n",
+     "        expected_value=0.45,\n", [f"{PINS}[small_lam_exponent]"], "small-lam exponent 1/2 -> 0.45"),
+    ("pin_contraction", "verification/checks/friction.py", "passed=worst <= 0.5,",
+     "passed=worst <= 5.0,", [f"{PINS}[alpha_dependence_small_lam]"], "contraction pass rule 10x"),
+    ("table_bars", "verification/reference_table.py",
+     "ok = all(dev[q] <= tol + bars[q] for q in dev)",
+     "ok = all(dev[q] <= tol + 10 * bars[q] for q in dev)", ["tests/test_verify_solver.py", "tests/test_verification.py"],
+     "reference table error bars 10x"),
+    ("solver_prints", "verification/reference_table.py", "if stdout_fails and err is None:",
+     "if False and err is None:", ["tests/test_verify_solver.py"], "--json printing never fails"),
+    # -- command line, signals, overflow, non-finite results -------------------------------------
+    ("refuse_tol", "cli/refusals.py", '_NO_TOL = ("rigid", "dry")', '_NO_TOL = ("rigid",)',
+     ["tests/test_cli_refusals.py"], "dry --tol no longer refused"),
+    ("probe_dir", "cli/paths.py", "    _probe(base, option, path)\n", "",
+     ["tests/test_cli_refusals.py"], "unwritable output directory not probed"),
+    ("log_spec", "cli/sweep.py", "vals = np.geomspace(start, stop, num)",
+     "vals = np.linspace(start, stop, num)", ["tests/test_cli.py", "tests/test_cli_sweep_physical_figures.py"],
+     "start:stop:numlog spaced linearly"),
+    ("worker_sigint", "numerics/sweeps/pool.py", "signal.signal(signal.SIGINT, signal.SIG_IGN)",
+     "signal.signal(signal.SIGINT, signal.SIG_DFL)", ["tests/test_sweep_signals.py"],
+     "pool workers take Ctrl-C (tracebacks)"),
+    ("overflow_guard", "numerics/overflow.py", "except OverflowError as exc:",
+     "except ZeroDivisionError as exc:", ["tests/test_extreme_inputs.py"], "overflow reaches the user"),
+    ("finite_fields", "numerics/solution.py",
+     'FINITE_FIELDS = ("c", "h_star", "mu", "drag", "load", "error_estimate")',
+     'FINITE_FIELDS = ("c", "h_star", "load", "error_estimate")', ["tests/test_extreme_inputs.py"],
+     "an infinite mu and drag returned"),
+]  # fmt: skip
+SETS = {"old": MUTANTS, "new": NEW_MUTANTS, "all": MUTANTS + NEW_MUTANTS}
+
+
 SOURCE = ROOT  # the tree that is copied and mutated (--source)
 
 
@@ -481,6 +623,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--check", action="store_true", help="only report whether each text matches")
     ap.add_argument("--only", nargs="*", default=None, help="mutant ids to run")
+    ap.add_argument(
+        "--set",
+        choices=tuple(SETS),
+        default="all",
+        help="old: the first list; new: issue 23's; all (default)",
+    )
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per pytest run")
     ap.add_argument("--out", type=Path, default=None, help="write the results as JSON here")
     ap.add_argument(
@@ -493,7 +641,7 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     global SOURCE
     SOURCE = a.source.resolve()
-    mutants = [m for m in MUTANTS if a.only is None or m[0] in a.only]
+    mutants = [m for m in SETS[a.set] if a.only is None or m[0] in a.only]
     stale = [m for m in mutants if check(m) != 1]
     for m in stale:
         print(f"STALE  {m[0]:18s} {m[1]}: old text found {check(m)} times (need exactly 1)")
