@@ -307,3 +307,26 @@ def test_cli_fit_lists_are_the_library_lists_and_help_loads_no_numerics():
     )
     r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert "--params" in r.stdout and r.stderr.strip().splitlines()[-1] == "[]"
+
+
+@pytest.mark.slow
+def test_fit_goes_on_past_a_jump_of_chi2_to_the_global_minimum():
+    """alpha = 0.30, beta = 0.50: the box of guesses reaches a fold of the Stribeck curve
+    (two steady states near lam = 0.017 for beta >~ 0.55), and chi2 jumps where it crosses a
+    measured speed. From 1.3 x the shear modulus and 0.86 x the amplitude the polish first
+    stops at such a jump (chi2 86 against 20 at the truth, benchmarks/fit_coverage.py --truth
+    fold, seed 0); going on from the lower Jacobian-interval end reaches the global minimum."""
+    truth = {**SMOOTH, "amplitude": 4.5e-6, "wavelength": 3.6e-4, "phase": 0.0}
+    names = ("shear_modulus", "amplitude")
+    speeds = np.logspace(-3, 2, 30) / groups(truth)["lam_per_speed"]
+    line = StribeckModel(speeds, truth, names, tol=1e-9)
+    mu_true = line.evaluate(np.array([to_variable(n, truth[n]) for n in names]), False).mu
+    rng = np.random.default_rng(0)
+    mu = mu_true * (1 + 0.02 * rng.standard_normal(30))
+    chi2_truth = float(np.sum(((mu - mu_true) / (0.02 * mu_true)) ** 2))
+    guess = {**truth, "shear_modulus": 129854.27, "amplitude": 3.8577719e-06}
+    r = softlube.fit(speeds, mu, guess, fit=names, mu_err=0.02 * mu_true)
+    assert r.chi2 <= chi2_truth and r.converged, (r.chi2, chi2_truth, r.warnings)
+    for n in names:
+        lo, hi = r.fitted[n].ci95
+        assert lo < truth[n] < hi, n

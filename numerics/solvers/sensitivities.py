@@ -44,12 +44,12 @@ from ..discretisation.force_partials import drag_linearisation, lift_linearisati
 from ..discretisation.hermite_simpson import System, pack
 from ..discretisation.parameter_partials import (
     THETAS,
-    check_model,
     interval_partials,
     residual_partials,
 )
 from ..errors import ConvergenceError
 from ..models.full_sommerfeld import FULL_SOMMERFELD
+from ..params import Params
 from ..settings import DEFAULT_SETTINGS, SolverSettings
 from .newton import newton
 from .truncation import ORDER, WIDENS, extension_nodes
@@ -92,7 +92,7 @@ class Sensitivities:
         How the derivatives were obtained where that differs from the rule above.
     """
 
-    params: object
+    params: Params
     model: str
     values: np.ndarray = field(repr=False)
     errors: np.ndarray = field(repr=False)
@@ -277,7 +277,6 @@ def sensitivities(
             "Hermite-Simpson system; the cavitation model's are not implemented); got model "
             f"{solution.model!r}, method {solution.method!r}"
         )
-    check_model(FULL_SOMMERFELD)
     system, z, J = solution_system(solution, settings)
     S = discrete_sensitivities(system, z, J)
     notes = []
