@@ -9,7 +9,7 @@ finished points are skipped; points computed with another tol, method or softlub
 are recomputed. Failed points are recorded with their error (exit code 3).
 
 SPEC: a value (0.5), a list (0.1,0.2,0.5), or start:stop:num (linear) / start:stop:numlog
-(log spaced), e.g. --lam 0.01:100:9log.
+(log spaced, num <= 10000), e.g. --lam 0.01:100:9log.
 """
 
 from __future__ import annotations
@@ -48,6 +48,10 @@ TABLE_KEYS = (
 )
 
 
+#: the most values one SPEC may list (a grid of such lines is already far past a sweep's reach)
+MAX_SPEC_VALUES = 10_000
+
+
 def parse_spec(text: str, name: str) -> tuple[float, ...]:
     """Values of a SPEC (see the module docstring); ValueError naming ``name`` otherwise."""
     import numpy as np
@@ -64,6 +68,10 @@ def parse_spec(text: str, name: str) -> tuple[float, ...]:
             num = int(parts[2][:-3] if log else parts[2])
             if num < 1:
                 raise ValueError
+            if num > MAX_SPEC_VALUES:  # np.geomspace would allocate them first (745 GiB at 1e11)
+                raise ValueError(
+                    f"{name}: start:stop:num lists at most {MAX_SPEC_VALUES} values, got {num}"
+                )
             if log:
                 if not (start > 0 and stop > 0):
                     raise ValueError(f"{name}: log spacing needs start, stop > 0, got {text!r}")

@@ -70,6 +70,12 @@ def test_an_option_that_would_be_ignored_is_refused(capsys, no_work, args, says)
     assert says in refused(capsys, *args)
 
 
+def test_a_spec_that_would_exhaust_memory_is_refused_at_once(capsys, no_work):
+    # was: numpy's MemoryError traceback (745 GiB for 1e11 values)
+    err = refused(capsys, "sweep", "--lam", "0.05:5:100000000000log", "--out", "unused")
+    assert "--lam: start:stop:num lists at most 10000 values" in err
+
+
 def test_what_is_not_refused_still_runs(capsys):
     """The refusals look at given options only: the defaults, --physical with its own flags,
     and --model auto with --method are used, so they run."""

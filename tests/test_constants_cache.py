@@ -213,3 +213,20 @@ def test_the_cache_writer_never_follows_a_planted_symlink(cache, fresh_table):
     k._write_cache(path, fresh_table, None)
     assert victim.read_text() == "precious"
     assert json.loads(path.read_text())["table"] == fresh_table
+
+
+def test_each_ahat_has_its_own_cache_file(cache, monkeypatch):
+    """The key holds ahat: a table cached for one ahat is never served for another."""
+    calls = []
+
+    def compute(ahat):
+        calls.append(ahat)
+        return {
+            "D1": {"exact": None, "value": float(ahat or 0), "description": "x", "accuracy": None}
+        }
+
+    monkeypatch.setattr(k, "_compute_table", compute)
+    assert k.cache_path(0.3) != k.cache_path(0.5) != k.cache_path(None)
+    assert k.constants_table(0.3)["D1"]["value"] == 0.3
+    assert k.constants_table(0.5)["D1"]["value"] == 0.5
+    assert k.constants_table(0.3)["D1"]["value"] == 0.3 and calls == [0.3, 0.5]

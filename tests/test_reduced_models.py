@@ -181,8 +181,11 @@ def test_homogenised_without_a_pattern_is_the_smooth_full_model():
     2.2e-9 at tol 1e-8, its Richardson estimate 2.2e-9)."""
     params = n.Params(5.0, 0.1, 0.0)
     h = n.solve(params, tol=1e-8, model="homogenised")
-    assert h.error_estimate <= 1e-8
-    assert max_relative_error(_full(params), h) <= 1e-8
+    err = max_relative_error(_full(params), h)
+    # the estimate is then the Richardson discretisation part alone, and honest: pinned from
+    # both sides (a factor off in |Q_n - Q_n/2|/15 shows)
+    assert err <= 1e-8
+    assert 0.3 * h.error_estimate <= err <= 3.0 * h.error_estimate
 
 
 def test_homogenised_error_is_second_order_in_alpha():

@@ -57,6 +57,21 @@ def test_key_settings_name_every_argument_that_changes_the_answer():
     assert key_settings("full", "bvp", 1e-8, DEFAULT_SETTINGS)["method"] == "bvp"
 
 
+def test_key_settings_carry_the_settings_digest():
+    other = dataclasses.replace(DEFAULT_SETTINGS, x_hat=31.0)
+    a = key_settings("full", "newton", 1e-8, DEFAULT_SETTINGS)["solver_settings"]
+    b = key_settings("full", "newton", 1e-8, other)["solver_settings"]
+    assert a == settings_digest(DEFAULT_SETTINGS) and b == settings_digest(other) and a != b
+
+
+def test_a_sweep_with_other_settings_recomputes(tmp_path):
+    grid = {"lam": [2.0], "alpha": [0.1], "beta": [0.0]}
+    sw.sweep(grid, store=tmp_path, tol=1e-4, workers=1)
+    other = dataclasses.replace(DEFAULT_SETTINGS, x_hat=31.0)
+    r = sw.sweep(grid, store=tmp_path, tol=1e-4, workers=1, settings=other)
+    assert (r.computed, r.reused) == (1, 0)
+
+
 def _perturbed(value):
     if isinstance(value, bool):
         return not value

@@ -21,6 +21,7 @@ from pathlib import Path
 import pytest
 
 import softlube
+from softlube.numerics.discretisation.compile_notice import NOTICE
 from softlube.numerics.sweeps.store import verify
 
 pytestmark = pytest.mark.skipif(
@@ -105,7 +106,9 @@ def test_interrupted_sweep_exits_at_once_with_one_line_and_no_child(
         pytest.fail(f"no exit within 5 s of {sig.name}")
     assert time.monotonic() - t0 < 5.0
     assert proc.returncode == code, err.decode()
-    assert err.decode().strip().splitlines() == [line]
+    # one line (besides numba's one-time compile notice, printed where no cache exists yet)
+    lines = [m for m in err.decode().strip().splitlines() if m != NOTICE]
+    assert lines == [line]
     assert not [k for k in kids if alive(k)]
     finished_points_are_kept(store)
 
