@@ -184,9 +184,10 @@ class Contact:
         s = self.scales()
         ell = s.half_length
         scale = ("load", "radius", "thickness", "shear_modulus", "poisson")
+        r = self.radius / ell  # r * r, not r ** 2: a float power raises OverflowError
         lam = self._representable(
             "the speed lam = 32 eta v R^2/(L ell^2)",
-            32.0 * self.viscosity * self.speed * (self.radius / ell) ** 2 / self.load,
+            32.0 * self.viscosity * self.speed * r * r / self.load,
             ("viscosity", "speed", *scale),
         )
         if self.wavelength is None:
@@ -289,8 +290,9 @@ def contact_from_params(
         poisson=poisson,
     )
     s = base.scales()
-    speed = params.lam * load * s.half_length**2 / (32.0 * viscosity * radius**2)
-    b = abs(params.beta) * s.half_length**2 / (2.0 * radius)
+    q = s.half_length / radius  # ratios multiplied, not float powers (OverflowError)
+    speed = params.lam * load * q * q / (32.0 * viscosity)
+    b = abs(params.beta) * s.half_length * q / 2.0
     phase = params.phase + (math.pi if params.beta < 0 else 0.0)
     return Contact(
         radius=radius,

@@ -142,6 +142,7 @@ SI = dict(
     "change, says",
     [
         ({"radius": 1e-300}, "the speed lam = 32 eta v R^2/(L ell^2) underflows"),
+        ({"radius": 1e300}, "the speed lam = 32 eta v R^2/(L ell^2) overflows"),
         ({"load": 1e308, "shear_modulus": 1e-308}, "the contact half-length ell"),
         ({"wavelength": 1e-320}, "the pattern half-wavelength alpha = a/ell underflows"),
         ({"amplitude": 1e308}, "the pattern amplitude beta = 2 R b/ell^2 overflows"),
