@@ -61,6 +61,9 @@ def start(store):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         start_new_session=True,
+        # as from a terminal: a shell's background job (`pytest &`, nohup) ignores SIGINT,
+        # and the sweep would inherit that (Python leaves an ignored SIGINT ignored)
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )  # fmt: skip
     deadline = time.monotonic() + 120
     kids = []
