@@ -27,15 +27,10 @@ PACKAGE_DIRS = ("asymptotics", "numerics", "verification", "cli")
 ROOT = Path(softlube.__file__).resolve().parent
 
 #: (module path relative to the package root, function name) -> why it is still long
-LONG_FUNCTIONS = {
-    ("numerics/fit/fitting.py", "fit"): "84 lines after the profile-likelihood budget: split next",
-}
+LONG_FUNCTIONS: dict = {}
 
 #: module path relative to the package root -> why it is still long
-LONG_MODULES = {
-    "verification/checks/exponents.py": "verification checks: the tests helper splits it",
-    "verification/checks/friction.py": "verification checks: the tests helper splits it",
-}
+LONG_MODULES: dict = {}
 
 
 def _modules():

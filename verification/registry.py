@@ -23,8 +23,10 @@ _MODULE_ORDER = (
     "parity",
     "limits",
     "exponents",
+    "dry_scalings",
     "mesh_order",
     "agreement",
+    "alpha_dependence",
     "friction",
     "claims",
 )
@@ -52,7 +54,9 @@ def checks_of(group: str = "full") -> dict[str, Callable[[], CheckRecord]]:
     # importing the check modules registers their checks (in this order)
     from .checks import (  # noqa: F401
         agreement,
+        alpha_dependence,
         claims,
+        dry_scalings,
         exponents,
         friction,
         limits,

@@ -222,17 +222,7 @@ def fit(
             stage="fit: global stage",
         )
     results = [_polish(obj, points[i]) for i in starts]
-    best = min(results, key=lambda r: r.cost)
-    for _ in range(MAX_ESCAPES):  # a polish stopped at a jump of chi2: go on from below it
-        ends, _ = obj.jacobian_ends(best.x)
-        lower = min(ends, key=obj.chi2, default=None)
-        if lower is None or not obj.chi2(lower) < 2 * best.cost:
-            break
-        res = _polish(obj, lower)
-        results.append(res)
-        if not res.cost < best.cost:
-            break
-        best = res
+    best = _escape(obj, results)
     minima = _distinct(results, names)
     u = best.x
     ev = line.evaluate(u)
@@ -242,6 +232,24 @@ def fit(
             stage="fit: optimum",
         )
     return _record(data, obj, line, u, best, minima, chi2_grid, shape, t0, tol)
+
+
+def _escape(obj, results: list):
+    """The best of ``results``; where chi2 is lower at an end of its Jacobian intervals (a
+    polish stopped at a jump of chi2) the polish goes on from there, at most MAX_ESCAPES
+    times. Each further polish is appended to ``results``."""
+    best = min(results, key=lambda r: r.cost)
+    for _ in range(MAX_ESCAPES):
+        ends, _ = obj.jacobian_ends(best.x)
+        lower = min(ends, key=obj.chi2, default=None)
+        if lower is None or not obj.chi2(lower) < 2 * best.cost:
+            break
+        res = _polish(obj, lower)
+        results.append(res)
+        if not res.cost < best.cost:
+            break
+        best = res
+    return best
 
 
 def _record(data, obj, line, u, best, minima, chi2_grid, shape, t0, tol) -> FitResult:
