@@ -671,6 +671,7 @@ def test_a_reformation_front_crossing_a_node_does_not_stall_the_beta_leg():
     assert exc.value.params["beta"] == pytest.approx(4.895243118156342, rel=1e-12)
 
 
+@pytest.mark.hard_regime  # the p_cav leg's path turns on the last bits (node counts)
 def test_negative_p_cav_is_continuous_as_p_cav_goes_to_zero():
     # p_cav < 0 (a liquid that holds some tension): behind the exit the cavity reforms into
     # the full-film far field where T(x) ~ -lam/(3 x^3) rises to p_cav, at x_r =
@@ -701,6 +702,7 @@ _SI = [
 ]  # fmt: skip
 
 
+@pytest.mark.hard_regime  # the p_cav leg's path turns on the last bits (node counts)
 def test_physical_solve_honours_model_cavitation_and_p_cav(capsys):
     # `softlube solve --physical ... --model cavitation --p-cav P` solves the cavitation
     # model at the contact's lam (the same answer as the dimensionless solve there), and
@@ -724,6 +726,7 @@ def test_physical_solve_honours_model_cavitation_and_p_cav(capsys):
     assert "--p-cav" in capsys.readouterr().err
 
 
+@pytest.mark.hard_regime  # the p_cav leg's path turns on the last bits (node counts)
 def test_cavitation_profiles_carry_theta_and_p_cav(tmp_path, capsys):
     from softlube.cli.app import main
 

@@ -84,6 +84,7 @@ def interpolate(
     regimes: bool = False,
     p_cav: float = 0.0,
     film_linear: bool = False,
+    fronts: bool = False,
 ):
     """z carried to the nodes x_new: p by its cubic Hermite interpolant (falling back to a
     log-linear film where that would thin the film), theta and m linearly through the
@@ -104,7 +105,11 @@ def interpolate(
     Hermite interpolant. At small lam F = p' = lam (h - h*)/h^3 is so steep in h that an
     interval resolves p but not p': lam = 0.05, alpha = 0.1, beta = 4, the path's state
     with F = -68 and -81 at the ends of an interval whose secant slope is -32; p's
-    interpolant at new nodes there halved the film and closed a Hermite midpoint film."""
+    interpolant at new nodes there halved the film and closed a Hermite midpoint film.
+
+    ``fronts=True`` (with ``regimes``): the new nodes and midpoints inside an old
+    reformation interval take the side of its front estimate, not the nearest old point's
+    regime (:func:`_at_fronts`; the refinement's second start, ``cavitation_context``)."""
     lam = params.lam
     p, _, H, _, c = unpack(z)
     y, F, P, T = merged(mesh, z, lam)
@@ -136,18 +141,21 @@ def interpolate(
     m_new = np.minimum(np.interp(xm, y, T), 1.0)
     m_out = make_mesh(x_new, params)
     if regimes:
-        p_new, th_new, m_new = _carried_regimes(m_out, p, H[0], c, (y, P, T), p_new, p_cav)
+        p_new, th_new, m_new = _carried_regimes(
+            m_out, p, H[0], c, (y, F, P, T), p_new, p_cav, fronts
+        )
     if film_linear:
         _far_field_nodes(m_out, x[0], x[-1], params, c, H[0], p_cav, p_new, th_new, m_new)
     return m_out, pack(p_new, th_new, np.full(x_new.size, H[0]), m_new, c)
 
 
-def _carried_regimes(m_out, p, H0, c, merged_old, p_new, p_cav):
+def _carried_regimes(m_out, p, H0, c, merged_old, p_new, p_cav, fronts=False):
     """Each new node and midpoint of m_out takes the regime of the nearest old node or
-    midpoint (``merged_old``: their positions y, pressures P, liquid fractions T): full
-    (p_new as interpolated, theta = 1) or cavitated (p = p_cav, theta = min(h*/h, 1)).
-    Returns (p, theta, m) on m_out."""
-    y, P, T = merged_old
+    midpoint (``merged_old``: their positions y, slopes F, pressures P, liquid fractions T):
+    full (p_new as interpolated, theta = 1) or cavitated (p = p_cav, theta = min(h*/h, 1));
+    with ``fronts``, inside an old reformation interval the side of its front estimate
+    instead (:func:`_at_fronts`). Returns (p, theta, m) on m_out."""
+    y, F_old, P, T = merged_old
     x_new, xm = m_out.x, m_out.xm
     # cavitated where 1 - theta dominates (p - p_cav)/P_s: at an exact state one of the
     # two is zero
@@ -163,11 +171,42 @@ def _carried_regimes(m_out, p, H0, c, merged_old, p_new, p_cav):
         return cav[np.where(xq - y[j] <= y[j + 1] - xq, j, j + 1)]
 
     on, om = regime(x_new), regime(xm)
+    if fronts:
+        _at_fronts(y, F_old, P, T, p_cav, x_new, xm, on, om, p_new)
     p_new = np.where(on, p_cav, p_new)
     th_new = np.where(on, np.minimum(H0 / (p_new + m_out.g - c), 1.0), 1.0)
     hm = 0.5 * (p_new[:-1] + p_new[1:]) + m_out.gm - c
     m_new = np.where(om, np.minimum(H0 / hm, 1.0), 1.0)
     return p_new, th_new, m_new
+
+
+def _at_fronts(y, F, P, T, p_cav, x_new, xm, on, om, p_new) -> None:
+    """In place: the regimes (``on``, ``om``) and pressures of the new nodes and midpoints
+    strictly inside an old reformation interval (old node x_i cavitated, x_{i+1} full; y, F,
+    P, T the old nodes and midpoints interleaved) from its front estimate x_f = x_{i+1} -
+    (p_{i+1} - p_cav)/F_{i+1} (p continuous, rising with the film's slope F_{i+1}, as
+    :func:`~softlube.numerics.discretisation.cavitation_fronts.moved_fronts` estimates it):
+    cavitated before x_f, full after it with p = p_cav + F_{i+1} (x - x_f). The nearest old
+    point's regime put the front at a quarter or three quarters of the old interval: at
+    (5.226, 1, 0), p_cav = -1e-3, the path's reformation interval of 0.2 ended at 12.011 with
+    x_f = 11.992, and the refinement's nodes at 11.961 and 11.989 were carried full; its
+    exact solve crept along their Fischer-Burmeister kinks (line-search cuts to 1/32 ..
+    1/256, the reformation interval's m at -0.5 .. -0.8) and did not converge, nor did the
+    plain rows or the ladder."""
+    xo, To = y[0::2], T[0::2]
+    cav = To < 1.0 - 1e-9
+    for i in np.flatnonzero(cav[:-1] & ~cav[1:]):
+        Fr = F[2 * i + 2]
+        rise = P[2 * i + 2] - p_cav
+        if not (Fr > 0.0 and rise >= 0.0):
+            continue
+        x_f = min(max(xo[i + 1] - rise / Fr, xo[i]), xo[i + 1])
+        for xq, reg, pq in ((x_new, on, p_new), (xm, om, None)):
+            inside = (xq > xo[i]) & (xq < xo[i + 1])
+            reg[inside] = xq[inside] < x_f
+            if pq is not None:
+                full = inside & (xq >= x_f)
+                pq[full] = p_cav + Fr * (xq[full] - x_f)
 
 
 def _far_field_nodes(m_out, x0, xn, params, c, H0, p_cav, p_new, th_new, m_new) -> None:

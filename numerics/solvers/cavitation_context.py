@@ -18,7 +18,7 @@ from ..errors import ConvergenceError, Status
 from ..params import Params
 from ..settings import SolverSettings
 from .branch import half_width
-from .semismooth import CavProblem, newton
+from .semismooth import CavProblem, CavSystem, newton
 
 __all__ = [
     "BudgetSpent",
@@ -27,6 +27,7 @@ __all__ = [
     "floor_removal",
     "remesh_exact",
     "unsmooth",
+    "weights_settled",
 ]
 
 log = logging.getLogger(__name__)
@@ -38,6 +39,21 @@ class BudgetSpent(ConvergenceError):
 
 def _P_scale(z):
     return max(float(np.abs(unpack(z)[0]).max()), 1e-12)
+
+
+def weights_settled(w, w_next, z_in, z, step_tol: float) -> bool:
+    """Whether the reformation rows' weights w, held fixed in the solve z_in -> z, are the
+    weights w_next of its solution z: unchanged (to 1e-12), or the solve moved the state
+    by less than its own step tolerance (scaled as Newton's steps), so that z solves the
+    rows with its own weights to the precision Newton claims. The second test is needed
+    where a node sits on the indicator's ramp (0 < s < 1, ds/dtheta = -1/THETA_RAMP =
+    -100): a solve at the residual floor still moves theta by its rounding, 4e-14 .. 6e-14
+    per solve at (5, 0.1, 0), p_cav = -1e-3, and its weight by 1.5e-12 .. 4.1e-12, so the
+    1e-12 test alone passed or failed with the last bits of the linear algebra (16 outer
+    iterations without settling under OpenBLAS's SkylakeX kernel)."""
+    if np.abs(w_next - w).max() <= 1e-12:
+        return True
+    return CavSystem.step_size(z - z_in, z_in) < step_tol
 
 
 class CavitationContext:
@@ -135,9 +151,10 @@ class CavitationContext:
         moves = 0
         cav = self.cav
         for _ in range(cav.outer_max + cav.front_moves_max):
+            z_in = z
             z = self._newton(m, z, params, stage, step_tol, max_iter, x_s, w)
             w_next = reformation_weights(z, k_w)
-            if np.abs(w_next - w).max() <= 1e-12:
+            if weights_settled(w, w_next, z_in, z, step_tol):
                 moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding, cav.front_ratio)
                 if moved is None:
                     return m, z
@@ -190,14 +207,27 @@ def unsmooth(path: CavitationContext, m, z, params: Params, stage: str, step_tol
     return m, z
 
 
-def exact_on(path: CavitationContext, m, z, params: Params, stage: str, step_tol: float):
+def exact_on(
+    path: CavitationContext, m, z, params: Params, stage: str, step_tol: float, z_alt=None
+):
     """Solve the exact problem on the mesh m from the state z (carried from another mesh);
-    if semismooth Newton fails from there, go down the smoothing ladder from eps_restart."""
+    if semismooth Newton fails from there, from ``z_alt`` (another carry of the same state,
+    when given), then down the smoothing ladder from eps_restart."""
     cav = path.cav
     path.eps = 0.0
     try:
         return path.solve(m, z, params, stage, step_tol, max_iter=cav.exact_newton_iter)
-    except ConvergenceError:
+    except BudgetSpent:
+        raise
+    except ConvergenceError as exc:
+        if z_alt is not None and min_film(m, z_alt, params.lam) > 0.0:
+            log.info("%s: %s; from the carry with the fronts placed", stage, exc.message)
+            try:
+                return path.solve(m, z_alt, params, stage, step_tol, cav.exact_newton_iter)
+            except BudgetSpent:
+                raise
+            except ConvergenceError:
+                pass
         path.eps = cav.eps_restart
         m, z = path.solve(m, z, params, stage, cav.ladder_step_tol, max_iter=cav.ladder_newton_iter)
         return unsmooth(path, m, z, params, stage, step_tol=step_tol)
@@ -227,7 +257,11 @@ def remesh_exact(
         # (the exact solve's own projection is skipped where it would close a film)
         log.info("%s: carried without the regimes", stage)
         m2, z2 = interpolate(m, z, params, x_new, film_linear=True)
-    return exact_on(path, m2, z2, params, stage, step_tol)
+    # the second start: new nodes inside a reformation interval on the side of its front
+    # estimate (the nearest old point's regime can put the front half an old interval off)
+    z_alt = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav, fronts=True)[1]
+    same = z_alt.size == z2.size and np.array_equal(z_alt, z2)
+    return exact_on(path, m2, z2, params, stage, step_tol, None if same else z_alt)
 
 
 def floor_removal(path: CavitationContext, m, z, params: Params, step_tol: float):
