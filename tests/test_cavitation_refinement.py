@@ -14,7 +14,6 @@ import pytest
 from softlube import numerics as n
 from softlube.numerics.discretisation import cavitation_meshes
 from softlube.numerics.discretisation import cavitation_rows as cd
-from softlube.numerics.models.cavitation import cavity_indicator
 from softlube.numerics.solvers import cavitation_context
 from softlube.numerics.solvers.cavitation import CavitationHooks
 
@@ -42,45 +41,44 @@ def _last_front(z):
 @pytest.mark.hard_regime  # the fixture's path state turns on the last bits
 def test_the_active_set_settles_when_a_ramp_weight_moves_by_rounding(target_state, monkeypatch):
     # a node on the cavity indicator's ramp (0 < s < 1, ds/dtheta = -100) takes a weight
-    # that moves 100x the rounding of its theta; each solve at the residual floor moved
+    # that moves 100x the rounding of its theta: each solve at the residual floor moved
     # theta there by 4e-14 .. 6e-14 (measured at this scene under OpenBLAS's SkylakeX
     # kernel), its weight by 1.5e-12 .. 4.1e-12, and a settle test of 1e-12 on the weights
     # alone never passed (16 outer iterations, then the fallbacks, then no convergence).
-    # Rounding of that size is injected here, alternating in sign, so the outcome does not
-    # depend on the kernel: the weights must settle once a solve moves the state by less
-    # than its step tolerance
+    # Weight changes of that size are injected here, alternating in sign, so that the
+    # outcome does not depend on the kernel: the state solves the rows with either set of
+    # weights to rounding (the ramp's rows g_i and FBm_i are both 0 there), so it settles
     ctx, m, z = target_state
-    th = cd.unpack(z)[1]
-    s = cavity_indicator(th)[0]
-    ramp = np.flatnonzero((s > 0.0) & (s < 1.0))
-    assert ramp.size  # the rupture's first cavitated nodes sit on the ramp
-    real = cavitation_context.newton
-    weights = []
+    real = cavitation_context.reformation_weights
+    calls, solves = [], []
 
-    def rounding_newton(mesh, z0, prob, **kw):
-        z1, it = real(mesh, z0, prob, **kw)
-        weights.append(np.asarray(prob.cavity_weight).copy())
-        z1 = z1.copy()
-        z1[4 * ramp + 1] += 5e-14 * (-1.0) ** len(weights)
-        return z1, it
+    def rounded_weights(zz, k_w=1.0):
+        w = real(zz, k_w)
+        calls.append(1)
+        ramp = (w > 0.0) & (w < 1.0)
+        assert ramp.any()  # the rupture's first cavitated nodes sit on the ramp
+        return np.where(ramp, w + 3e-12 * (-1.0) ** len(calls), w)
 
-    monkeypatch.setattr(cavitation_context, "newton", rounding_newton)
+    real_newton = cavitation_context.newton
+
+    def counted_newton(*args, **kw):
+        solves.append(1)
+        return real_newton(*args, **kw)
+
+    monkeypatch.setattr(cavitation_context, "reformation_weights", rounded_weights)
+    monkeypatch.setattr(cavitation_context, "newton", counted_newton)
     ctx.eps = 0.0
     _, z1 = ctx.solve(m, z, P, "cavitation mesh refinement", 1e-8, max_iter=40)
-    assert 2 <= len(weights) <= 4  # not the 16 outer iterations of the budget
-    assert np.abs(weights[-1] - weights[-2]).max() > 1e-12  # the rounding moved them
+    assert len(solves) == 1  # settled after its first solve, not after 16
     assert np.abs(z1 - z).max() < 1e-6 * np.abs(z).max()  # the same state
 
 
-def test_the_settle_rule_needs_the_state_to_stay():
+def test_the_settle_rule():
     w = np.array([0.0, 0.5, 1.0])
-    z = np.concatenate([np.tile([0.3, 0.995, 1.2, 1.0], 3)[:-1], [-0.5]])
-    assert cavitation_context.weights_settled(w, w + 1e-13, z, z, 1e-9)
-    # the weights moved and so did the state (beyond the step tolerance): not settled
-    z2 = z.copy()
-    z2[1] += 1e-7
-    assert not cavitation_context.weights_settled(w, w + 1e-5, z, z2, 1e-9)
-    assert cavitation_context.weights_settled(w, w + 1e-5, z, z2, 1e-6)
+    assert cavitation_context.weights_settled(w, w + 1e-13, np.inf, 1e-14)
+    # the weights moved: settled only if the state solves the rows with the new ones
+    assert cavitation_context.weights_settled(w, w + 1e-5, 9e-15, 1e-14)
+    assert not cavitation_context.weights_settled(w, w + 1e-5, 2e-14, 1e-14)
 
 
 @pytest.mark.parametrize("split", [4, 8, 16])

@@ -18,7 +18,7 @@ from ..errors import ConvergenceError, Status
 from ..params import Params
 from ..settings import SolverSettings
 from .branch import half_width
-from .semismooth import CavProblem, CavSystem, newton
+from .semismooth import CavProblem, newton
 
 __all__ = [
     "BudgetSpent",
@@ -41,19 +41,17 @@ def _P_scale(z):
     return max(float(np.abs(unpack(z)[0]).max()), 1e-12)
 
 
-def weights_settled(w, w_next, z_in, z, step_tol: float) -> bool:
-    """Whether the reformation rows' weights w, held fixed in the solve z_in -> z, are the
-    weights w_next of its solution z: unchanged (to 1e-12), or the solve moved the state
-    by less than its own step tolerance (scaled as Newton's steps), so that z solves the
-    rows with its own weights to the precision Newton claims. The second test is needed
-    where a node sits on the indicator's ramp (0 < s < 1, ds/dtheta = -1/THETA_RAMP =
-    -100): a solve at the residual floor still moves theta by its rounding, 4e-14 .. 6e-14
-    per solve at (5, 0.1, 0), p_cav = -1e-3, and its weight by 1.5e-12 .. 4.1e-12, so the
-    1e-12 test alone passed or failed with the last bits of the linear algebra (16 outer
-    iterations without settling under OpenBLAS's SkylakeX kernel)."""
-    if np.abs(w_next - w).max() <= 1e-12:
-        return True
-    return CavSystem.step_size(z - z_in, z_in) < step_tol
+def weights_settled(w, w_next, residual_norm: float, floor: float) -> bool:
+    """Whether the reformation rows' weights w, held fixed in the solve that gave a state z,
+    are settled: the weights w_next of z equal w to 1e-12, or z solves the rows with its own
+    weights w_next to rounding (``residual_norm``, the max-norm residual of z with w_next, at
+    or below Newton's residual ``floor``). The second test is needed where a node sits on the
+    indicator's ramp (0 < s < 1, ds/dtheta = -1/THETA_RAMP = -100): a solve at the residual
+    floor still moves theta by its rounding, 4e-14 .. 6e-14 per solve at (5, 0.1, 0), p_cav
+    = -1e-3, and its weight by 1.5e-12 .. 4.1e-12, so the 1e-12 test alone passed or failed
+    with the last bits of the linear algebra (16 outer iterations without settling under
+    OpenBLAS's SkylakeX kernel, then no convergence)."""
+    return bool(np.abs(w_next - w).max() <= 1e-12 or residual_norm <= floor)
 
 
 class CavitationContext:
@@ -146,15 +144,24 @@ class CavitationContext:
         """One Newton solve with the plain midpoint rows (no reformation rows)."""
         return self._newton(m, z, params, stage, step_tol, max_iter, x_s, 0.0)
 
+    def _with_weights(self, m, z, params, x_s, w, w_next) -> tuple[float, float]:
+        """(max-norm residual of z with the weights w_next, Newton's residual floor there);
+        the residual is not evaluated (inf) where w_next equals w to 1e-12."""
+        P_s = _P_scale(z)
+        floor = self.cav.residual_floor * max(1.0, P_s)
+        if np.abs(w_next - w).max() <= 1e-12:
+            return math.inf, floor
+        prob = CavProblem(params, self.p_cav, P_s, self.eps, x_s, w_next)
+        return float(np.abs(prob.residual(m, z, jacobian=False)[0]).max()), floor
+
     def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
         w = reformation_weights(z, k_w)
         moves = 0
         cav = self.cav
         for _ in range(cav.outer_max + cav.front_moves_max):
-            z_in = z
             z = self._newton(m, z, params, stage, step_tol, max_iter, x_s, w)
             w_next = reformation_weights(z, k_w)
-            if weights_settled(w, w_next, z_in, z, step_tol):
+            if weights_settled(w, w_next, *self._with_weights(m, z, params, x_s, w, w_next)):
                 moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding, cav.front_ratio)
                 if moved is None:
                     return m, z
