@@ -77,6 +77,15 @@ class CavitationSettings:
     # -- active set and fronts -----------------------------------------------------------
     outer_max: int = 8
     """Active-set updates of the reformation rows' weights per exact solve."""
+    rounding_settle: int = 3
+    """Outer iterations in a row whose state solves the rows with its own new weights to
+    the residual floor, while those weights still change by more than 1e-12, after which
+    the weights count as settled (a node on the indicator's ramp moves its weight 100x the
+    rounding of its theta). Measured with the 1e-12 test alone: such runs lasted 1-2
+    iterations before it passed on 50 of 51 p_cav = 0 scenes (4 on the other) and 5-16 at
+    p_cav < 0 (16: no settling under SkylakeX at (5, 0.1, 0), p_cav = -1e-3); with 1 or 2
+    the paths of (1.11, 0.993, 7.83, -1.58) and (5, 0.1, 4) moved to answers 1.7e-6 and
+    1.3e-6 off the zone reference (estimates 3.8e-7, 2.9e-7)."""
     front_ratio: float = 1.5
     """A reformation front is moved (and, at the end, refused) when the pressure at the
     first full node after a cavity exceeds this times what the film can build over the

@@ -48,6 +48,7 @@ def test_the_active_set_settles_when_a_ramp_weight_moves_by_rounding(target_stat
     # Weight changes of that size are injected here, alternating in sign, so that the
     # outcome does not depend on the kernel: the state solves the rows with either set of
     # weights to rounding (the ramp's rows g_i and FBm_i are both 0 there), so it settles
+    # once that has held rounding_settle times in a row
     ctx, m, z = target_state
     real = cavitation_context.reformation_weights
     calls, solves = [], []
@@ -69,16 +70,18 @@ def test_the_active_set_settles_when_a_ramp_weight_moves_by_rounding(target_stat
     monkeypatch.setattr(cavitation_context, "newton", counted_newton)
     ctx.eps = 0.0
     _, z1 = ctx.solve(m, z, P, "cavitation mesh refinement", 1e-8, max_iter=40)
-    assert len(solves) == 1  # settled after its first solve, not after 16
+    # settled after rounding_settle solves at the floor, not after the loop's 16
+    assert len(solves) == n.DEFAULT_SETTINGS.cavitation.rounding_settle < 16
     assert np.abs(z1 - z).max() < 1e-6 * np.abs(z).max()  # the same state
 
 
 def test_the_settle_rule():
     w = np.array([0.0, 0.5, 1.0])
-    assert cavitation_context.weights_settled(w, w + 1e-13, np.inf, 1e-14)
-    # the weights moved: settled only if the state solves the rows with the new ones
-    assert cavitation_context.weights_settled(w, w + 1e-5, 9e-15, 1e-14)
-    assert not cavitation_context.weights_settled(w, w + 1e-5, 2e-14, 1e-14)
+    assert cavitation_context.weights_settled(w, w + 1e-13, 0, 3)
+    # the weights moved: settled only after 3 solves in a row whose state solves the rows
+    # with its own new weights to the residual floor
+    assert not cavitation_context.weights_settled(w, w + 1e-5, 2, 3)
+    assert cavitation_context.weights_settled(w, w + 1e-5, 3, 3)
 
 
 @pytest.mark.parametrize("split", [4, 8, 16])

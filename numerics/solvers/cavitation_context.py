@@ -41,17 +41,19 @@ def _P_scale(z):
     return max(float(np.abs(unpack(z)[0]).max()), 1e-12)
 
 
-def weights_settled(w, w_next, residual_norm: float, floor: float) -> bool:
+def weights_settled(w, w_next, at_floor_run: int, needed: int) -> bool:
     """Whether the reformation rows' weights w, held fixed in the solve that gave a state z,
-    are settled: the weights w_next of z equal w to 1e-12, or z solves the rows with its own
-    weights w_next to rounding (``residual_norm``, the max-norm residual of z with w_next, at
-    or below Newton's residual ``floor``). The second test is needed where a node sits on the
-    indicator's ramp (0 < s < 1, ds/dtheta = -1/THETA_RAMP = -100): a solve at the residual
-    floor still moves theta by its rounding, 4e-14 .. 6e-14 per solve at (5, 0.1, 0), p_cav
-    = -1e-3, and its weight by 1.5e-12 .. 4.1e-12, so the 1e-12 test alone passed or failed
-    with the last bits of the linear algebra (16 outer iterations without settling under
-    OpenBLAS's SkylakeX kernel, then no convergence)."""
-    return bool(np.abs(w_next - w).max() <= 1e-12 or residual_norm <= floor)
+    are settled: the weights w_next of z equal w to 1e-12, or z has solved the rows with its
+    own new weights to Newton's residual floor in ``at_floor_run`` >= ``needed`` outer
+    iterations in a row (``settings.cavitation.rounding_settle``). The second test is
+    needed where a node sits on the indicator's ramp (0 < s < 1, ds/dtheta = -1/THETA_RAMP
+    = -100): a solve at the residual floor still moves theta by its rounding, 4e-14 ..
+    6e-14 per solve at (5, 0.1, 0), p_cav = -1e-3, and its weight by 1.5e-12 .. 4.1e-12,
+    so the 1e-12 test alone passed or failed with the last bits of the linear algebra (16
+    outer iterations without settling under OpenBLAS's SkylakeX kernel, then no
+    convergence); the ramp's rows g_i and FBm_i are both 0 there, so such weights do not
+    move the residual off the floor."""
+    return bool(np.abs(w_next - w).max() <= 1e-12 or at_floor_run >= needed)
 
 
 class CavitationContext:
@@ -156,19 +158,21 @@ class CavitationContext:
 
     def _outer(self, m, z, params, stage, step_tol, max_iter, x_s, k_w):
         w = reformation_weights(z, k_w)
-        moves = 0
+        moves = at_floor_run = 0
         cav = self.cav
         for _ in range(cav.outer_max + cav.front_moves_max):
             z = self._newton(m, z, params, stage, step_tol, max_iter, x_s, w)
             w_next = reformation_weights(z, k_w)
-            if weights_settled(w, w_next, *self._with_weights(m, z, params, x_s, w, w_next)):
+            rn, floor = self._with_weights(m, z, params, x_s, w, w_next)
+            at_floor_run = at_floor_run + 1 if rn <= floor else 0
+            if weights_settled(w, w_next, at_floor_run, cav.rounding_settle):
                 moved = moved_fronts(m, z, params, self.p_cav, self.p_rounding, cav.front_ratio)
                 if moved is None:
                     return m, z
                 moves += 1
                 if moves > cav.front_moves_max:
                     break
-                z = moved
+                z, at_floor_run = moved, 0
                 w_next = reformation_weights(z, k_w)
             w = w_next
         raise ConvergenceError(
