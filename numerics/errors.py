@@ -53,6 +53,9 @@ class Status(enum.Enum):
     """Cavitation: a cavitated zone of the converged state does not conserve mass."""
     REFORMATION_JUMP = "reformation jump"
     """Cavitation: p jumps at a reformation front (a discrete state, not a steady state)."""
+    NOT_A_STEADY_STATE = "not a steady state"
+    """Cavitation: the zone form of the continuous problem, integrated at the state's (c, h*),
+    is not solved by it or has other zones (a discrete artefact, not a steady state)."""
     STIFF = "stiff"
     """Shooting: the explicit integrator's evaluation limit (a stiff film)."""
     NO_BRACKET = "no bracket"

@@ -102,6 +102,21 @@ class CavitationSettings:
     guard against the plain rows' interior-zone defect (0.54 at (5, 0.1, 1)), which the
     reformation rows remove (1.4e-12 in that zone); not an accuracy claim."""
 
+    zone_step_factor: float = 1.0
+    """A returned state is refused (Status.NOT_A_STEADY_STATE) when the zone form of the
+    continuous problem on its domain (:mod:`softlube.numerics.crosscheck.zone_residual`)
+    asks for a relative Newton step in (c, h*) above zone_step_factor tol + zone_step_floor,
+    or its cavities are not the state's. The step is the state's distance from the
+    continuous root (it matched the distance from the zone reference to 0.2% on three
+    scenes and on a discrete artefact, 8.12e-7), so 1 refuses what contradicts the
+    answer's claim of tol; verified answers measured step/tol <= 0.08 over the
+    cavitation tests' scenes and the issue-2 table (``benchmarks/zone_guard.py``)."""
+    zone_step_floor: float = 1e-10
+    """The zone form's own accuracy in that step: it asked for at most 4.7e-11 at the zone
+    reference's roots (three scenes), and rtol 1e-11 -> 1e-12 moved the step by <= 1e-11."""
+    zone_rtol: float = 1e-11
+    """rtol of the zone form's DOP853 integrations (atol 1e-14 of the pressure scale)."""
+
     # -- the target's refinement ---------------------------------------------------------
     floor_steps: int = 3
     """Before the refinement the path's spacing floor is lowered in this many exact
@@ -161,6 +176,10 @@ class CavitationSettings:
                 raise ValueError(
                     f"settings.cavitation.{f.name} must be a finite number >= 0, got {v!r}"
                 )
+        if not 0.0 < self.zone_rtol < 1.0:
+            raise ValueError(
+                f"settings.cavitation.zone_rtol must be in (0, 1), got {self.zone_rtol!r}"
+            )
 
 
 @dataclass(frozen=True)

@@ -14,4 +14,7 @@ shooting_runs
     one RK45 integration from +X to -X and the nested Newton iterations on h* and c.
 fixed_mesh
     discrete solutions at a fixed discretisation (for convergence orders).
+zone_residual
+    the cavitation problem's zone form (DOP853 per zone) at a given (c, h*): the Newton step
+    to the continuous root and its cavities (the cavitation solver's steady-state guard).
 """

@@ -15,6 +15,8 @@ truncation, non_unique
     the far-field truncation estimate; the evidence of a continuum of states.
 cavitation
     the cavitation model's hooks (Swift-Stieber start, target, refinement, guards).
+cavitation_guards
+    the guards a returned cavitation state passes: mass, fronts, the zone form (steady state).
 cavitation_context, cavitation_legs, cavitation_truncation
     its fixed-parameter solves (active set, fronts, ladder); its continuation legs in beta,
     log lam and p_cav; its truncation estimate.

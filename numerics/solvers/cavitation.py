@@ -23,10 +23,11 @@ model's own, as the strategy's hooks (:class:`CavitationHooks`):
   Richardson divisor is ``cavitation.richardson_divisor`` (2^1 - 1: intervals that hold a
   rupture or reformation point lose order); the far-field truncation estimate re-solves the
   state on the mesh extended by the far-field series (:func:`truncation`);
-- **guards**: a returned state's cavitated zones conserve mass
-  (``cavitation.mass_defect_limit``, Status.MASS_DEFECT) and p is continuous at every
-  reformation front (``cavitation.front_ratio``, Status.REFORMATION_JUMP); a state that
-  fails either is refused, never returned.
+- **guards** (:mod:`softlube.numerics.solvers.cavitation_guards`): a returned state's
+  cavitated zones conserve mass (Status.MASS_DEFECT), p is continuous at every reformation
+  front (Status.REFORMATION_JUMP), and the zone form of the continuous problem at its
+  (c, h*) is solved by it with its zones (Status.NOT_A_STEADY_STATE); a state that fails
+  one is refused, never returned.
 """
 
 from __future__ import annotations
@@ -49,7 +50,6 @@ from ..discretisation.cavitation_fronts import (
 from ..discretisation.cavitation_meshes import adapted_nodes, interpolate
 from ..discretisation.cavitation_rows import pack, unpack
 from ..discretisation.mesh import make_mesh
-from ..errors import ConvergenceError, Status
 from ..models.cavitation import check_p_cav, right_tails
 from ..params import Params
 from ..settings import DEFAULT_SETTINGS, SolverSettings
@@ -62,6 +62,7 @@ from .cavitation_context import (
     remesh_exact,
     unsmooth,
 )
+from .cavitation_guards import discrete_guards, zone_guard
 from .cavitation_legs import continue_leg, p_cav_leg
 from .cavitation_truncation import truncation
 from .full_hooks import start_mesh
@@ -184,39 +185,6 @@ def _follow_path(params: Params, lam0: float, path: CavitationContext):
     return m, z, cur
 
 
-def _guards(path: CavitationContext, m, z, params: Params, zones, check: bool) -> None:
-    """Refuse a state whose zones do not conserve mass or whose fronts jump (module
-    docstring); ``check`` False lets it through (for diagnosing it)."""
-    cav = path.cav
-    p, th, H, _, c = unpack(z)
-    defects = mass_defects(m.x, p + m.g - c, th, H[0], zones)
-    if check and defects and max(defects) > cav.mass_defect_limit:
-        k = int(np.argmax(defects))
-        raise ConvergenceError(
-            f"the cavitated zone ({zones[k][0]:.4g}, {zones[k][1]:.4g}) does not conserve mass: "
-            f"max |theta h/h* - 1| = {defects[k]:.2g} > {cav.mass_defect_limit:g} (the scheme's "
-            "interior-zone defect on patterned scenes)",
-            residual=defects[k],
-            iterations=path.iterations,
-            params=params.to_dict(),
-            stage="cavitation mass conservation",
-            status=Status.MASS_DEFECT,
-        )
-    ends, R, _ = front_ratios(m, z, params, path.p_cav, cav.front_p_rounding)
-    if check and R.size and not R.max() <= cav.front_ratio:
-        k = int(np.argmax(R))
-        raise ConvergenceError(
-            f"the pressure after the reformation at x = {m.x[ends[k] + 1]:.6g} is {R[k]:.3g} "
-            f"times what the film builds over the interval before it (> {cav.front_ratio:g}: "
-            "p is continuous at a reformation; a discrete state whose cavity runs past its front)",
-            residual=float(R[k]),
-            iterations=path.iterations,
-            params=params.to_dict(),
-            stage="cavitation reformation",
-            status=Status.REFORMATION_JUMP,
-        )
-
-
 @dataclass(frozen=True)
 class CavitationHooks:
     """The strategy's hooks for the cavitation model (state: (mesh, z, params))."""
@@ -224,6 +192,7 @@ class CavitationHooks:
     settings: SolverSettings
     p_cav: float = 0.0
     check_mass: bool = True
+    tol: float = 1e-8
 
     @property
     def richardson_divisor(self) -> float:
@@ -287,7 +256,20 @@ class CavitationHooks:
         p, th, H, _, c = unpack(z)
         rt = right_tails(m.x[-1], c, H[-1], params, self.p_cav)
         zones = cavitated_zones(m.x, th, rt["full"])
-        _guards(ctx, m, z, params, zones, self.check_mass)
+        if self.check_mass:
+            discrete_guards(ctx, m, z, params, zones)
+            zone_guard(
+                params,
+                m.x,
+                th,
+                float(c),
+                float(H[0]),
+                self.p_cav,
+                rt["full"],
+                self.tol,
+                ctx.cav,
+                ctx.iterations,
+            )
         return CavitationSolution(
             params=params,
             model="cavitation",
@@ -326,13 +308,11 @@ def solve_cavitation(
     """Solve the fixed-load cavitation model by the strategy with :class:`CavitationHooks`
     (module docstring); tol as in ``solve``.
 
-    Raises ``ConvergenceError`` with Status.MASS_DEFECT (stage "cavitation mass
-    conservation") when a cavitated zone of the converged discrete solution does not
-    conserve mass (:func:`mass_defects` above ``settings.cavitation.mass_defect_limit``),
-    and with Status.REFORMATION_JUMP (stage "cavitation reformation") when a reformation
-    front is not where p is continuous (:func:`front_ratios` above ``front_ratio``; every
-    exact solve moves such fronts, :func:`moved_fronts`, so this guards a front that could
-    not be moved); such an answer is not returned. ``check_mass=False`` returns it anyway,
-    for diagnosing the defect."""
-    hooks = CavitationHooks(settings, check_p_cav(p_cav), check_mass)
+    Raises ``ConvergenceError`` with Status.MASS_DEFECT, Status.REFORMATION_JUMP or
+    Status.NOT_A_STEADY_STATE when the converged discrete state fails one of the guards of
+    :mod:`~softlube.numerics.solvers.cavitation_guards` (a zone that does not conserve mass,
+    a reformation front that is not where p is continuous, a state that is not a steady
+    state of the continuous problem); such an answer is not returned. ``check_mass=False``
+    returns it anyway, for diagnosing it."""
+    hooks = CavitationHooks(settings, check_p_cav(p_cav), check_mass, tol)
     return strategy.run_strategy(hooks, params, tol)
