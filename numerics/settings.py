@@ -109,8 +109,9 @@ class CavitationSettings:
     or its cavities are not the state's. The step is the state's distance from the
     continuous root (it matched the distance from the zone reference to 0.2% on three
     scenes and on a discrete artefact, 8.12e-7), so 1 refuses what contradicts the
-    answer's claim of tol; verified answers measured step/tol <= 0.08 over the
-    cavitation tests' scenes and the issue-2 table (``benchmarks/zone_guard.py``)."""
+    answer's claim of tol; verified answers measured step/tol <= 0.028 on the 27
+    converged scenes of the cavitation tests and the issue-2 table
+    (``benchmarks/zone_guard.py``)."""
     zone_step_floor: float = 1e-10
     """The zone form's own accuracy in that step: it asked for at most 4.7e-11 at the zone
     reference's roots (three scenes), and rtol 1e-11 -> 1e-12 moved the step by <= 1e-11."""
