@@ -157,6 +157,26 @@ def test_rigid_estimate_on_its_own_has_the_orders_of_its_neglected_terms():
     assert pattern[1] / pattern[0] == pytest.approx(4.0, rel=1e-2)
 
 
+def test_rigid_estimate_of_a_long_wave_is_first_order_in_eps():
+    """A pattern that is no short wave (ahat = alpha/C^(1/2) > 1/4) offsets the contact
+    locally, an O(eps) change of C: its estimate term is 2 |eps|, which doubles when beta
+    doubles (the short-wave eps^2 term would quadruple). At (200, 1, 0.25, pi/2) the true
+    error against a tol-1e-9 full solve (2.1e-3) is above what the eps^2 term would claim
+    (2.0e-3) and far below the estimate."""
+    smooth = rigid.rigid_error(n.Params(200.0, 1.0, 0.0))
+    p1, p2 = n.Params(200.0, 1.0, 0.25), n.Params(200.0, 1.0, 0.5)
+    c = abs(n.solve(p1, model="rigid").c)
+    assert 1.0 / math.sqrt(c) > 0.25  # a long wave
+    pattern = [rigid.rigid_error(p) - smooth for p in (p1, p2)]
+    assert pattern[1] / pattern[0] == pytest.approx(2.0, rel=1e-2)
+    p = n.Params(200.0, 1.0, 0.25, math.pi / 2)
+    r = n.solve(p, model="rigid")
+    eps = pattern[0] / (2.0 * rigid.SAFETY)  # the term is SAFETY 2|eps|
+    short_wave_claim = smooth + rigid.SAFETY * rigid.PATTERN_C_EPS2 * eps * eps
+    err = max_relative_error(n.solve(p, tol=1e-9), r)
+    assert short_wave_claim < err <= r.error_estimate
+
+
 def test_dry_estimate_on_its_own_decays_as_lam_to_the_third():
     """max(2 sqrt(2/27) lam^(1/2), lam^(1/3)): the two cross at lam = 38.4, so on the model's
     range lam <= 0.3 the estimate is lam^(1/3) (the h* and mu term) throughout."""

@@ -252,3 +252,23 @@ def test_fixed_mesh_hooks_keep_the_discretisation():
         newton_on_mesh(params, x[::-1], base)
     with pytest.raises(ValueError, match="rtol"):
         shoot_at_rtol(params, 1e-20, start=n)
+
+
+@pytest.mark.parametrize("order, passes", [(2.0, True), (1.2, True), (0.7, False), (0.3, False)])
+def test_alpha_dependence_pass_rule_fails_a_sequence_that_does_not_settle(
+    monkeypatch, order, passes
+):
+    """alpha_dependence_small_lam passes iff each scene's last change of mu over a halving
+    of alpha is at most half the one before: on synthetic mu = 1 + alpha^order its
+    contraction is 2^-order (0.25, 0.44 pass; 0.62, 0.81 fail)."""
+    from types import SimpleNamespace
+
+    from softlube.verification.checks import alpha_dependence as ad
+
+    def fake(lam, alpha, beta, tol):
+        return SimpleNamespace(mu=1.0 + alpha**order, error_estimate=0.0)
+
+    monkeypatch.setattr(ad, "solution", fake)
+    rec = ad.alpha_dependence_small_lam()
+    assert rec.measured == pytest.approx(2.0**-order, rel=1e-9)
+    assert rec.passed is passes
