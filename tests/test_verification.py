@@ -192,6 +192,24 @@ def test_check_solver_catches_a_wrong_solver(monkeypatch):
         check_solver(broken, tol=0)
 
 
+@pytest.mark.parametrize("factor, passes", [(0.5, True), (2.0, False)])
+def test_check_solver_allows_tol_plus_the_error_bar_and_no_more(monkeypatch, factor, passes):
+    """A scene passes iff every relative deviation is <= tol + the table's error bar (its
+    newton-vs-bvp spread): the table's own values with mu moved by factor x (tol + bar)."""
+    import softlube.verification.reference_table as rt
+
+    scenes = _first_scenes(3)
+    monkeypatch.setattr(rt, "load_table", lambda: dict(load_table(), scenes=scenes))
+    tol = 1e-9  # below the bars (~5e-9): the bars decide
+    by_key = {(s["lam"], s["alpha"], s["beta"], s["phase"]): s for s in scenes}
+
+    def moved(lam, alpha, beta, phase):
+        s = by_key[(lam, alpha, beta, phase)]
+        return s["c"], s["h_star"], s["mu"] * (1 + factor * (tol + s["error_bar"]["mu"]))
+
+    assert [r.passed for r in check_solver(moved, tol=tol)] == [passes] * 3
+
+
 @pytest.mark.slow
 def test_check_solver_passes_our_solver_on_the_whole_table():
     recs = check_solver(softlube_solver, tol=1e-8)
