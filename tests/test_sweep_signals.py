@@ -129,3 +129,17 @@ def test_workers_exit_when_the_sweep_is_killed(tmp_path):
         os.kill(k, signal.SIGKILL)
     assert not left, "workers outlived the killed sweep by 10 s"
     finished_points_are_kept(store)
+
+
+def test_pool_workers_ignore_sigint():
+    """Ctrl-C reaches the whole process group; a worker between tasks that took it would
+    print its own KeyboardInterrupt traceback (a worker inside a task returns it to the
+    sweep instead, which is why the tests above cannot see the difference)."""
+    from softlube.numerics.sweeps.pool import make_executor, stop_pool
+
+    pool, owned = make_executor(None, 2, 2)
+    try:
+        got = [pool.submit(signal.getsignal, signal.SIGINT).result(timeout=60) for _ in range(4)]
+    finally:
+        stop_pool(pool)
+    assert owned and got == [signal.SIG_IGN] * 4
