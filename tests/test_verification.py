@@ -192,6 +192,24 @@ def test_check_solver_catches_a_wrong_solver(monkeypatch):
         check_solver(broken, tol=0)
 
 
+@pytest.mark.parametrize("factor, passes", [(0.5, True), (2.0, False)])
+def test_check_solver_allows_tol_plus_the_error_bar_and_no_more(monkeypatch, factor, passes):
+    """A scene passes iff every relative deviation is <= tol + the table's error bar (its
+    newton-vs-bvp spread): the table's own values with mu moved by factor x (tol + bar)."""
+    import softlube.verification.reference_table as rt
+
+    scenes = _first_scenes(3)
+    monkeypatch.setattr(rt, "load_table", lambda: dict(load_table(), scenes=scenes))
+    tol = 1e-9  # below the bars (~5e-9): the bars decide
+    by_key = {(s["lam"], s["alpha"], s["beta"], s["phase"]): s for s in scenes}
+
+    def moved(lam, alpha, beta, phase):
+        s = by_key[(lam, alpha, beta, phase)]
+        return s["c"], s["h_star"], s["mu"] * (1 + factor * (tol + s["error_bar"]["mu"]))
+
+    assert [r.passed for r in check_solver(moved, tol=tol)] == [passes] * 3
+
+
 @pytest.mark.slow
 def test_check_solver_passes_our_solver_on_the_whole_table():
     recs = check_solver(softlube_solver, tol=1e-8)
@@ -252,3 +270,23 @@ def test_fixed_mesh_hooks_keep_the_discretisation():
         newton_on_mesh(params, x[::-1], base)
     with pytest.raises(ValueError, match="rtol"):
         shoot_at_rtol(params, 1e-20, start=n)
+
+
+@pytest.mark.parametrize("order, passes", [(2.0, True), (1.2, True), (0.7, False), (0.3, False)])
+def test_alpha_dependence_pass_rule_fails_a_sequence_that_does_not_settle(
+    monkeypatch, order, passes
+):
+    """alpha_dependence_small_lam passes iff each scene's last change of mu over a halving
+    of alpha is at most half the one before: on synthetic mu = 1 + alpha^order its
+    contraction is 2^-order (0.25, 0.44 pass; 0.62, 0.81 fail)."""
+    from types import SimpleNamespace
+
+    from softlube.verification.checks import alpha_dependence as ad
+
+    def fake(lam, alpha, beta, tol):
+        return SimpleNamespace(mu=1.0 + alpha**order, error_estimate=0.0)
+
+    monkeypatch.setattr(ad, "solution", fake)
+    rec = ad.alpha_dependence_small_lam()
+    assert rec.measured == pytest.approx(2.0**-order, rel=1e-9)
+    assert rec.passed is passes
