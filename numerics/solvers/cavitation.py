@@ -35,6 +35,7 @@ from __future__ import annotations
 import functools
 import logging
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -250,7 +251,7 @@ class CavitationHooks:
     def stage(self, name: str) -> str:
         return f"cavitation {name}"
 
-    def solution(self, state, params: Params, ctx, estimate, path, wall_s: float):
+    def solution(self, state, params: Params, ctx, estimate, path, t0: float):
         m, z, _ = state
         f, cum_d, cum_l = cavitation_forces.forces(m, z, params, self.p_cav, ctx.p_rounding)
         p, th, H, _, c = unpack(z)
@@ -287,7 +288,7 @@ class CavitationHooks:
             error_estimate=estimate.error,
             nodes=int(m.x.size),
             iterations=ctx.iterations,
-            wall_s=wall_s,
+            wall_s=time.perf_counter() - t0,  # the guards included
             cumulative_drag_values=cum_d,
             cumulative_lift_values=cum_l,
             path=path,

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import logging
 import math
+import time
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -180,7 +181,7 @@ class FullModelHooks:
     def stage(self, name: str) -> str:
         return name
 
-    def solution(self, state, params: Params, ctx: Context, estimate, path, wall_s: float):
+    def solution(self, state, params: Params, ctx: Context, estimate, path, t0: float):
         system, z = state
         m = system.mesh
         f, cum_drag, cum_lift = forces_and_cumulative(m, z, params, self.model)
@@ -202,7 +203,7 @@ class FullModelHooks:
             error_estimate=estimate.error,
             nodes=int(m.x.size),
             iterations=ctx.iterations,
-            wall_s=wall_s,
+            wall_s=time.perf_counter() - t0,
             cumulative_drag_values=cum_drag,
             cumulative_lift_values=cum_lift,
             path=path,

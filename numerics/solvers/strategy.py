@@ -75,8 +75,9 @@ class StrategyHooks(Protocol):
       :class:`~softlube.numerics.solvers.truncation.TruncationEstimate`;
     - ``nodes(state)``: the mesh's node count;
     - ``stage(name)``: the model's name for a stage ("mesh refinement");
-    - ``solution(state, params, ctx, estimate, path, wall_s)``: the Solution, after the
-      model's guards.
+    - ``solution(state, params, ctx, estimate, path, t0)``: the Solution, after the
+      model's guards; its wall_s is the time since t0 (the solve's start) when it is built,
+      the guards included.
     """
 
     settings: SolverSettings
@@ -93,7 +94,7 @@ class StrategyHooks(Protocol):
     def truncation(self, state, ctx, step_tol: float): ...
     def nodes(self, state) -> int: ...
     def stage(self, name: str) -> str: ...
-    def solution(self, state, params: Params, ctx, estimate, path, wall_s: float): ...
+    def solution(self, state, params: Params, ctx, estimate, path, t0: float): ...
 
 
 @dataclass(frozen=True)
@@ -249,4 +250,4 @@ def run_strategy(
         refinements=estimate.rounds,
         path_tol=a_tol,
     )
-    return hooks.solution(state, params, ctx, estimate, path, time.perf_counter() - t0)
+    return hooks.solution(state, params, ctx, estimate, path, t0)
