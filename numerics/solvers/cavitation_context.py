@@ -218,12 +218,10 @@ def unsmooth(path: CavitationContext, m, z, params: Params, stage: str, step_tol
     return m, z
 
 
-def exact_on(
-    path: CavitationContext, m, z, params: Params, stage: str, step_tol: float, z_alt=None
-):
+def exact_on(path: CavitationContext, m, z, params: Params, stage: str, step_tol: float, alt=None):
     """Solve the exact problem on the mesh m from the state z (carried from another mesh);
-    if semismooth Newton fails from there, from ``z_alt`` (another carry of the same state,
-    when given), then down the smoothing ladder from eps_restart."""
+    if semismooth Newton fails from there, from ``alt()`` (another carry of the same state,
+    when given and different from z), then down the smoothing ladder from eps_restart."""
     cav = path.cav
     path.eps = 0.0
     try:
@@ -231,7 +229,12 @@ def exact_on(
     except BudgetSpent:
         raise
     except ConvergenceError as exc:
-        if z_alt is not None and min_film(m, z_alt, params.lam) > 0.0:
+        z_alt = None if alt is None else alt()
+        if (
+            z_alt is not None
+            and not np.array_equal(z_alt, z)
+            and min_film(m, z_alt, params.lam) > 0.0
+        ):
             log.info("%s: %s; from the carry with the fronts placed", stage, exc.message)
             try:
                 return path.solve(m, z_alt, params, stage, step_tol, cav.exact_newton_iter)
@@ -268,11 +271,13 @@ def remesh_exact(
         # (the exact solve's own projection is skipped where it would close a film)
         log.info("%s: carried without the regimes", stage)
         m2, z2 = interpolate(m, z, params, x_new, film_linear=True)
+
     # the second start: new nodes inside a reformation interval on the side of its front
     # estimate (the nearest old point's regime can put the front half an old interval off)
-    z_alt = interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav, fronts=True)[1]
-    same = z_alt.size == z2.size and np.array_equal(z_alt, z2)
-    return exact_on(path, m2, z2, params, stage, step_tol, None if same else z_alt)
+    def alt():
+        return interpolate(m, z, params, x_new, regimes=True, p_cav=path.p_cav, fronts=True)[1]
+
+    return exact_on(path, m2, z2, params, stage, step_tol, alt)
 
 
 def floor_removal(path: CavitationContext, m, z, params: Params, step_tol: float):
