@@ -10,6 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from test_cavitation_jacobian import random_state
 
 from softlube import numerics as n
 from softlube.asymptotics import swift_stieber as ss
@@ -32,24 +33,8 @@ def test_jacobian_matches_finite_differences(p_cav, eps, mixed):
     # a generic state: every complementarity pair away from (0, 0), the right end ruptured
     # (p_cav = 0: T(x_n) < 0) or full (p_cav = -0.05 < T(x_n) = -8e-5)
     P = n.Params(2.0, 0.3, 0.4, 0.2)
-    rng = np.random.default_rng(0)
-    x = np.sort(np.concatenate([[-20, 20], rng.uniform(-20, 20, 30)]))
-    m = make_mesh(x, P)
-    theta = 1 - 0.3 * rng.random(x.size)
-    if mixed:
-        # the cavity rows' blend: full nodes (theta = 1, s = 0), nodes on the indicator's
-        # ramp (1 - THETA_RAMP < theta < 1) and cavitated nodes (s = 1), in every order,
-        # each away from the ramp's kinks by more than the FD step
-        r = cavitation.THETA_RAMP
-        theta = rng.choice([1.0, 1.0 - 0.5 * r, 1.0 - 2 * r], x.size)
-        theta += 0.1 * r * rng.random(x.size)
-    z = cd.pack(
-        0.5 * np.exp(-(x**2)) + 0.1 * rng.standard_normal(x.size),
-        theta,
-        np.full(x.size, 0.8),
-        1 - 0.3 * rng.random(x.size - 1),
-        0.3,
-    )
+    m, z = random_state(P, mixed, a=-20.0, b=20.0, n_inner=30)
+    theta = cd.unpack(z)[1]
     if mixed:  # the blend's weight w_i = s_i (1 - s_{i+1}) takes the values 0, 1 and between
         s = cavitation.cavity_indicator(theta)[0]
         w = s[:-1] * (1 - s[1:])

@@ -17,9 +17,13 @@ from softlube.numerics.discretisation.mesh import make_mesh
 from softlube.numerics.models import cavitation
 
 
-def _state(P, mixed, seed=0):
+def random_state(P, mixed, seed=0, a=-3.0, b=3.2, n_inner=22):
+    """A generic cavitation state on nodes from [a, b] (both ends and n_inner random ones):
+    every complementarity pair away from (0, 0); ``mixed``: full nodes (theta = 1, s = 0),
+    nodes on the indicator's ramp (1 - THETA_RAMP < theta < 1) and cavitated nodes (s = 1),
+    in every order, each away from the ramp's kinks by more than a finite-difference step."""
     rng = np.random.default_rng(seed)
-    x = np.sort(np.concatenate([[-3.0, 3.2], rng.uniform(-3.0, 3.2, 22)]))
+    x = np.sort(np.concatenate([[a, b], rng.uniform(a, b, n_inner)]))
     m = make_mesh(x, P)
     theta = 1 - 0.3 * rng.random(x.size)
     if mixed:
@@ -40,7 +44,7 @@ def _state(P, mixed, seed=0):
 @pytest.mark.parametrize("eps, mixed", [(0.0, False), (0.05, False), (0.0, True)])
 def test_cavitation_jacobian_entry_by_entry(p_cav, eps, mixed):
     P = n.Params(2.0, 0.3, 0.4, 0.2)
-    m, z = _state(P, mixed)
+    m, z = random_state(P, mixed)
     sm = None if eps == 0.0 else (eps * (np.abs(m.x) < 2), eps * (np.abs(m.xm) < 2))
     J = cd.residual_and_jacobian(m, z, P, p_cav, 0.7, smoothing=sm)[1].to_dense()
     Jfd, err = richardson_jacobian(
